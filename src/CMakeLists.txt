@@ -1,0 +1,10 @@
+# One static library per concept folder; the app links them together.
+set(STEMSIM_MODULES core scenario contact geometry machine output sim)
+foreach(module ${STEMSIM_MODULES})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+  add_subdirectory(app)
+endif()

@@ -1,0 +1,33 @@
+#pragma once
+// The subcommands of the stemsim command line.
+#include <string>
+#include <vector>
+
+namespace stemsim {
+
+struct RunCommand {
+  std::string scenario;
+  std::string out_dir = "out";
+  std::vector<std::string> overrides;
+  int threads = 0;
+  bool quiet = false;
+};
+/// Exit code 0, 1 (expectation failed), 3 (unstable); throws InputError (2).
+int run_command(const RunCommand& cmd);
+
+struct CheckCommand {
+  std::string scenario;
+  std::vector<std::string> overrides;
+};
+/// Parses, resolves files, builds the model and prints the plan; exit 0 or throws.
+int check_command(const CheckCommand& cmd);
+
+struct RegressCommand {
+  std::vector<std::string> paths;
+  std::string out_dir = "regress-out";
+  int threads = 0;
+};
+/// Runs every scenario with an expect: block; exit 1 when any expectation fails.
+int regress_command(const RegressCommand& cmd);
+
+}  // namespace stemsim

@@ -1,0 +1,57 @@
+// stemsim command line (interface.md): run, check, regress, --version.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "core/input_error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace stemsim;
+  CLI::App app{"stemsim: DEM simulation of crop stems pressed by harvesting-machine parts"};
+  app.set_version_flag("--version", std::string("stemsim ") + STEMSIM_VERSION);
+  app.require_subcommand(1);
+
+  RunCommand run;
+  auto* run_cmd = app.add_subcommand("run", "Run a scenario and write its outputs");
+  run_cmd->add_option("scenario", run.scenario, "Scenario YAML file")->required();
+  run_cmd->add_option("--out", run.out_dir, "Output folder (default: out)");
+  run_cmd->add_option("--set", run.overrides, "Override a scenario value: key.path=value")
+      ->take_all();
+  run_cmd->add_option("--threads", run.threads, "Threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  run_cmd->add_flag("--quiet", run.quiet, "No progress and no summary lines");
+
+  CheckCommand check;
+  auto* check_cmd = app.add_subcommand("check", "Validate a scenario and print the plan");
+  check_cmd->add_option("scenario", check.scenario, "Scenario YAML file")->required();
+  check_cmd->add_option("--set", check.overrides, "Override a scenario value")->take_all();
+
+  RegressCommand regress;
+  auto* regress_cmd =
+      app.add_subcommand("regress", "Run scenarios with expect: blocks and compare");
+  regress_cmd->add_option("paths", regress.paths, "Scenario files or folders")->required();
+  regress_cmd->add_option("--out", regress.out_dir, "Output folder (default: regress-out)");
+  regress_cmd->add_option("--threads", regress.threads, "Threads")->check(CLI::NonNegativeNumber);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    if (*run_cmd) return run_command(run);
+    if (*check_cmd) return check_command(check);
+    if (*regress_cmd) return regress_command(regress);
+  } catch (const InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  }
+  return 0;
+}

@@ -1,0 +1,33 @@
+#include "app/progress.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace stemsim {
+
+ProgressLine::ProgressLine(bool enabled, double duration)
+    : enabled_(enabled && ::isatty(STDOUT_FILENO)),
+      duration_(duration),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+void ProgressLine::update(double time, std::int64_t steps) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_ < std::chrono::milliseconds(250)) return;
+  last_ = now;
+  const double wall = std::chrono::duration<double>(now - start_).count();
+  const double rate = wall > 0 ? steps / wall : 0.0;
+  const double eta = time > 0 ? wall * (duration_ - time) / time : 0.0;
+  std::printf("\r  t = %.4g / %.4g s   %.3g steps/s   ETA %.0f s   ", time, duration_, rate, eta);
+  std::fflush(stdout);
+}
+
+void ProgressLine::finish() {
+  if (!enabled_) return;
+  std::printf("\r%80s\r", "");
+  std::fflush(stdout);
+}
+
+}  // namespace stemsim

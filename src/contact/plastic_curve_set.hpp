@@ -1,0 +1,94 @@
+#pragma once
+// One parameter set of the plastic contact law (physics.md §2): the virgin curve plus the
+// residual deformation d_p = g(d_max) and the unloading/reloading branch
+//   f_u(d) = f_v(d_max) ((d - d_p) / (d_max - d_p))^n_u,  0 for d <= d_p.
+// All per contact: d, d_max, d_p in m, forces in N/m, energies in J/m.
+#include <cmath>
+#include <optional>
+
+#include "contact/piecewise_cubic.hpp"
+#include "contact/virgin_curve.hpp"
+#include "scenario/scenario.hpp"
+
+namespace stemsim {
+
+class PlasticCurveSet {
+ public:
+  /// Validates `plasticity` (InputError at plasticity.source, or at `fallback` when that has
+  /// no file, keys "<where>.elastic_limit", ".lambda_p", ".unload_exponent", ".table_d_max",
+  /// ".table_d_p"): elastic_limit >= 0, lambda_p in [0, 1), unload_exponent > 0, table of equal
+  /// lengths >= 2, d_max strictly increasing >= 0, d_p non-decreasing with 0 <= d_p < d_max
+  /// (d_p = 0 where d_max = 0).
+  PlasticCurveSet(VirginCurve virgin, const PlasticitySpec& plasticity,
+                  const SourceRef& fallback = {});
+
+  /// Residual deformation d_p(d_max), m. Parametric: 0 for d_max <= d_y, then
+  /// lambda_p (d_max - d_y). Table: monotone PCHIP through (d_max_i, d_p_i); below the first
+  /// point 0 up to the elastic limit, then a straight line to the first point; past the last
+  /// point linear with the end slope clamped to [0, 1] (so d_p < d_max stays true). Always
+  /// clamped to [0, d_max].
+  double residual(double d_max) const;
+
+  /// Force per length at deformation d (m) with history d_max (m): the virgin curve for
+  /// d >= d_max, else the unloading branch; the virgin curve if d_max - d_p is tiny.
+  double force(double d, double d_max) const {
+    if (d >= d_max) return virgin_.force(d);
+    const double d_p = residual(d_max), gap = d_max - d_p;
+    if (gap <= kTinyGap) return virgin_.force(d);
+    if (d <= d_p) return 0.0;
+    return virgin_.force(d_max) * power((d - d_p) / gap);
+  }
+  /// sup{d >= 0 : force(d, d_max) = 0}, m: d_p on an unloading branch, else where the virgin
+  /// curve starts to rise; -1 if the force at d = 0 is already positive.
+  double zero_force_limit(double d_max) const {
+    const double d_p = residual(d_max);
+    if (d_max - d_p > kTinyGap && virgin_.force(d_max) > 0.0) return d_p;
+    return virgin_.zero_force_end();
+  }
+  /// Tangent stiffness df/dd, N/m^2 (0 for d <= d_p).
+  double slope(double d, double d_max) const;
+  /// Recoverable energy per length at d (J/m): integral of f_u from d_p to d. For d >= d_max
+  /// the state is on the virgin curve and d_max = d is used.
+  double stored_energy(double d, double d_max) const;
+  /// Energy per length dissipated by loading to d_max and unloading fully, J/m:
+  /// energy(d_max) - stored_energy(d_max, d_max). Negative only if the unloading branch lies
+  /// above the virgin curve (n_u < 1, or a convex virgin curve below d_y).
+  double plastic_work(double d_max) const {
+    return virgin_.energy(d_max) - stored_energy(d_max, d_max);
+  }
+  /// Thermodynamic check: the smallest d_max in (0, d_limit] (scanned on 2000 points) where
+  /// plastic_work(d_max) is negative or decreases as d_max grows, i.e. where the unloading
+  /// branch would return more energy than loading put in. +infinity if none. Happens when
+  /// f_v rises steeply (densification past d_touch): the branch from f_v(d_max) down to d_p then
+  /// lies far above the virgin curve. The solver may warn about it at load time.
+  double energy_release_onset(double d_limit) const;
+  /// Largest tangent stiffness over all states with d, d_max <= d_limit (N/m^2): the virgin
+  /// slope and the unloading slope at d_max, n_u f_v(d_max) / (d_max - d_p) (for n_u < 1 the
+  /// branch is unbounded at d_p; the secant f_v(d_max) / (d_max - d_p) is used instead).
+  /// Scans the d_max range on 200 points plus the curve's knots.
+  double max_slope(double d_limit) const;
+
+  const VirginCurve& virgin() const { return virgin_; }
+  double elastic_limit() const { return elastic_limit_; }  // m, d_y
+  double lambda_p() const { return lambda_p_; }
+  double unload_exponent() const { return n_u_; }
+  bool has_residual_table() const { return residual_table_.has_value(); }
+
+  static constexpr double kTinyGap = 1e-15;  // m: d_max - d_p below this = not yet loaded
+
+ private:
+  double power(double ratio) const {  // ratio^n_u, ratio in (0, 1]
+    if (n_u_ == 1.0) return ratio;
+    if (n_u_ == 2.0) return ratio * ratio;
+    return std::pow(ratio, n_u_);
+  }
+
+  VirginCurve virgin_;
+  double elastic_limit_ = 0.0;                    // m, d_y
+  double lambda_p_ = 0.0;                         // d_p / (d_max - d_y)
+  double n_u_ = 1.0;                              // unloading exponent
+  std::optional<PiecewiseCubic> residual_table_;  // d_p(d_max) when measured
+  double table_end_slope_ = 0.0;                  // past the last table point, in [0, 1]
+};
+
+}  // namespace stemsim

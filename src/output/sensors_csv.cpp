@@ -1,0 +1,67 @@
+#include "output/sensors_csv.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/atomic_file.hpp"
+#include "output/number_format.hpp"
+
+namespace stemsim {
+
+SensorLog::SensorLog(std::vector<std::string> link_names) : link_names_(std::move(link_names)) {}
+
+void SensorLog::add(const SensorSample& sample) {
+  const std::size_t n = link_names_.size();
+  if (sample.position.size() != n || sample.force.size() != n || sample.torque.size() != n) {
+    throw std::invalid_argument(
+        fmt::format("SensorLog::add: expected {} links, got {} positions, {} forces, {} torques", n,
+                    sample.position.size(), sample.force.size(), sample.torque.size()));
+  }
+  samples_.push_back(sample);
+}
+
+std::string SensorLog::format() const {
+  std::string out = "time";
+  for (const std::string& link : link_names_) {
+    for (const char* column : {"position", "fx", "fy", "fz", "tx", "ty", "tz"}) {
+      out += fmt::format(",{}.{}", link, column);
+    }
+  }
+  out += '\n';
+  for (const SensorSample& s : samples_) {
+    out += exact_number(s.time);
+    for (std::size_t i = 0; i < link_names_.size(); ++i) {
+      out += ',' + exact_number(s.position[i]);
+      for (int k = 0; k < 3; ++k) out += ',' + exact_number(s.force[i][k]);
+      for (int k = 0; k < 3; ++k) out += ',' + exact_number(s.torque[i][k]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void SensorLog::write(const std::filesystem::path& path) const {
+  write_file_atomically(path, format());
+}
+
+double SensorLog::peak_axial_force(std::size_t link_index, const Vec3& axis_world) const {
+  if (link_index >= link_names_.size()) {
+    throw std::out_of_range(fmt::format("SensorLog::peak_axial_force: link index {} of {} links",
+                                        link_index, link_names_.size()));
+  }
+  const double norm = axis_world.norm();
+  if (!(norm > 0.0)) {
+    throw std::invalid_argument("SensorLog::peak_axial_force: zero joint axis");
+  }
+  const Vec3 axis = axis_world / norm;
+  double peak = 0.0;
+  for (const SensorSample& s : samples_) {
+    peak = std::max(peak, std::abs(s.force[link_index].dot(axis)));
+  }
+  return peak;
+}
+
+}  // namespace stemsim

@@ -1,0 +1,41 @@
+#pragma once
+// sensors.csv (interface.md "Outputs"): position, force and torque of every moving link over
+// time. Samples are kept in memory (a few numbers per link per record) and written at once.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "output/records.hpp"
+
+namespace stemsim {
+
+class SensorLog {
+ public:
+  explicit SensorLog(std::vector<std::string> link_names);
+
+  /// Appends a sample. Throws std::invalid_argument unless position, force and torque each
+  /// hold exactly one entry per link.
+  void add(const SensorSample& sample);
+
+  /// Header `time,<link>.position,<link>.fx,<link>.fy,<link>.fz,<link>.tx,<link>.ty,<link>.tz`
+  /// (the seven columns repeated per link, in construction order), then one row per sample
+  /// with 17 significant digits.
+  std::string format() const;
+
+  /// Writes format() to `path` atomically; throws naming the path on failure.
+  void write(const std::filesystem::path& path) const;
+
+  /// N: max over samples of |F . a|, a = axis_world / |axis_world| (the load along the joint
+  /// axis, interface.md `peak_force.<link>`). 0 with no samples. Throws std::out_of_range for
+  /// a bad link index and std::invalid_argument for a zero axis.
+  double peak_axial_force(std::size_t link_index, const Vec3& axis_world) const;
+
+  const std::vector<std::string>& link_names() const { return link_names_; }
+  const std::vector<SensorSample>& samples() const { return samples_; }
+
+ private:
+  std::vector<std::string> link_names_;
+  std::vector<SensorSample> samples_;
+};
+
+}  // namespace stemsim

@@ -1,0 +1,58 @@
+// `motion.<i>` (interface.md; physics.md §4): prescribed kinematic motion of a machine joint.
+#include <fmt/format.h>
+
+#include "scenario/section_readers.hpp"
+
+namespace stemsim {
+
+namespace {
+
+MotionProfileSpec read_profile(const YamlValue& value, const std::filesystem::path& base_dir) {
+  using Type = MotionProfileSpec::Type;
+  const YamlMap m = value.map();
+  MotionProfileSpec p;
+  p.source = value.source();
+  const std::string type = m.required("type").choice({"ramp", "cycles", "table", "crank", "hold"});
+  if (type == "ramp") {
+    m.keys({"type", "velocity", "start_time"});
+    p.type = Type::Ramp;
+    p.velocity = m.number("velocity", Range::any());
+  } else if (type == "cycles") {
+    m.keys({"type", "velocity", "amplitudes", "start_time"});
+    p.type = Type::Cycles;
+    p.velocity = m.number("velocity", Range::positive());
+    p.amplitudes = m.required("amplitudes").numbers(Range::positive(), 1);
+  } else if (type == "table") {
+    m.keys({"type", "file"});
+    p.type = Type::Table;
+    p.table_file = resolve_path(m.required("file"), base_dir, true).string();
+    read_motion_table(p.table_file, p);
+  } else if (type == "crank") {
+    m.keys({"type", "radius", "rod", "rpm", "phase", "start_time"});
+    p.type = Type::Crank;
+    p.radius = m.number("radius", Range::positive());
+    p.rod = m.number("rod", Range::above(p.radius));
+    p.rpm = m.number("rpm", Range::positive());
+    p.phase = m.number_or("phase", Range::any(), 0.0);
+  } else {
+    m.keys({"type"});
+    p.type = Type::Hold;
+  }
+  p.start_time = m.number_or("start_time", Range::non_negative(), 0.0);
+  return p;
+}
+
+}  // namespace
+
+MotionSpec read_motion(const YamlValue& value, const std::filesystem::path& base_dir) {
+  const YamlMap m = value.map();
+  m.keys({"joint", "profile"});
+  MotionSpec s;
+  s.source = value.source();
+  s.joint = m.text("joint");
+  if (s.joint.empty()) m.required("joint").fail("a joint name");
+  s.profile = read_profile(m.required("profile"), base_dir);
+  return s;
+}
+
+}  // namespace stemsim

@@ -1,0 +1,49 @@
+// Run settings: `simulation`, `output`, `expect` (interface.md; physics.md §5).
+#include "scenario/section_readers.hpp"
+
+namespace stemsim {
+
+SimulationSpec read_simulation(const YamlValue& value) {
+  const YamlMap m = value.map();
+  m.keys({"duration", "time_step", "safety_factor", "mass_scaling", "gravity", "global_damping",
+          "seed", "history_stations"});
+  SimulationSpec s;
+  s.duration = m.number("duration", Range::positive());
+  if (const auto dt = m.optional("time_step"); dt && !dt->is_word("auto")) {
+    if (!dt->is_scalar()) dt->fail("auto or a number > 0");
+    s.auto_time_step = false;
+    s.time_step = dt->number(Range::positive());
+  }
+  s.safety_factor = m.number_or("safety_factor", Range::open_closed(0.0, 1.0), s.safety_factor);
+  s.mass_scaling = m.number_or("mass_scaling", Range::at_least(1.0), s.mass_scaling);
+  if (const auto g = m.optional("gravity")) s.gravity = g->vec3();
+  s.global_damping = m.number_or("global_damping", Range::non_negative(), 0.0);
+  if (const auto seed = m.optional("seed")) s.seed = seed->unsigned_integer();
+  if (const auto h = m.optional("history_stations")) s.history_stations = h->integer(1, 16);
+  return s;
+}
+
+OutputSpec read_output(const YamlValue& value) {
+  const YamlMap m = value.map();
+  m.keys({"every", "vtk", "plots"});
+  OutputSpec o;
+  o.every = m.number_or("every", Range::non_negative(), 0.0);
+  if (const auto v = m.optional("vtk")) o.vtk = v->boolean();
+  if (const auto v = m.optional("plots")) o.plots = v->boolean();
+  return o;
+}
+
+ExpectSpec read_expect(const YamlValue& value) {
+  const YamlMap m = value.map();
+  m.keys({"metric", "value", "rel_tol", "abs_tol"});
+  ExpectSpec e;
+  e.source = value.source();
+  e.metric = m.text("metric");
+  if (e.metric.empty()) m.required("metric").fail("a metric name, e.g. peak_force.top_plate");
+  e.value = m.number("value", Range::any());
+  e.rel_tol = m.number_or("rel_tol", Range::non_negative(), 0.0);
+  e.abs_tol = m.number_or("abs_tol", Range::non_negative(), 0.0);
+  return e;
+}
+
+}  // namespace stemsim

@@ -1,0 +1,244 @@
+#pragma once
+// The scenario as read from YAML (interface.md). Plain data, SI units, no behaviour beyond
+// sampling distributions. Every field remembers nothing about YAML except `SourceRef`s where a
+// later stage (model building, machine loading) may still need to blame a line.
+#include <map>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace stemsim {
+
+/// Where a value came from, for error messages raised after parsing.
+struct SourceRef {
+  std::string file;
+  int line = 0;     // 1-based; 0 = unknown
+  std::string key;  // dotted path, e.g. "materials.wheat.contact.steel.loading.table"
+};
+
+/// A stem property that is either a constant or a distribution sampled per stem.
+struct Distribution {
+  enum class Kind { Constant, Normal, Lognormal, Uniform, Empirical };
+  Kind kind = Kind::Constant;
+  double value = 0.0;           // Constant
+  double mean = 0.0, sd = 0.0;  // Normal; Lognormal: mean/sd of the variable itself (not of log)
+  double min = 0.0, max = 0.0;  // Uniform; also optional truncation bounds for Normal/Lognormal
+  bool truncated = false;       // Normal/Lognormal: resample outside [min, max]
+  std::vector<double> values;   // Empirical: values drawn with equal probability (or weights)
+  std::vector<double> weights;  // Empirical: optional, same length as values
+  SourceRef source;
+
+  static Distribution constant(double v) {
+    Distribution d;
+    d.value = v;
+    return d;
+  }
+  /// Draws one value. Constant draws consume no random numbers.
+  double sample(std::mt19937_64& rng) const;
+  /// The mean value (used for time-step estimates and derived defaults).
+  double nominal() const;
+  /// Smallest and largest value the distribution can produce (for validation).
+  double lowest() const;
+  double highest() const;
+};
+
+// ---------------------------------------------------------------- contact laws
+/// Parametric virgin curve (physics.md §2), all per contact: N/m and m.
+struct CurveSpec {
+  double k_e = 0.0;      // elastic slope, N/m^2 (force per length per deformation)
+  double f_y = 0.0;      // yield force per length, N/m
+  double k_p = 0.0;      // post-yield (plateau) slope, N/m^2
+  double d_touch = 0.0;  // wall-contact deformation, m (0 = derive (D - 2t)/2)
+  double k_d = 0.0;      // densification slope beyond d_touch, N/m^2
+};
+
+/// The virgin loading curve in exactly one of its forms.
+struct LoadingSpec {
+  enum class Form { None, Table, PlateTest, Curve, Derived };
+  Form form = Form::None;
+  // Table: per contact, deformation (m) and force per length (N/m).
+  std::vector<double> deformation, force_per_length;
+  // PlateTest: as measured, gap reduction (m), plate force (N), sample length (m).
+  std::vector<double> gap_reduction, force;
+  double sample_length = 0.0;
+  CurveSpec curve;
+  SourceRef source;
+};
+
+struct PlasticitySpec {
+  double elastic_limit = 0.0;    // m, d_y: no residual deformation below it
+  double lambda_p = 0.0;         // d_p = lambda_p (d_max - d_y), in [0, 1)
+  std::vector<double> table_d_max, table_d_p;  // optional measured (d_max, d_p) table, m
+  double unload_exponent = 1.0;  // n_u > 0
+  SourceRef source;
+};
+
+struct DampingSpec {
+  enum class Kind { None, Restitution, Ratio };
+  Kind kind = Kind::None;
+  double value = 0.0;  // restitution coefficient in (0, 1], or damping ratio >= 0
+};
+
+/// Intact or damaged parameter set of the plastic law.
+struct PlasticSetSpec {
+  LoadingSpec loading;
+  PlasticitySpec plasticity;
+};
+
+struct ContactSpec {
+  std::string model;           // "linear" | "hertz" | "plastic"
+  double k = 0.0;              // linear: N/m ; hertz: N/m^1.5
+  PlasticSetSpec intact;       // plastic law
+  bool has_damage = false;
+  double crack_deformation = 0.0;  // m
+  double bending_factor = 1.0;     // multiplies joint bending stiffness once damaged
+  std::optional<PlasticSetSpec> damaged;  // own curve set; absent = the intact set
+  DampingSpec damping;
+  SourceRef source;
+};
+
+struct FrictionSpec {
+  double mu = 0.0;       // Coulomb coefficient
+  double gamma_t = 0.0;  // Werner–Haff viscous coefficient, N s/m (0 = automatic)
+};
+
+struct MaterialSpec {
+  std::string name;
+  double wall_density = 0.0;    // kg/m^3 of the wall material
+  double youngs_modulus = 0.0;  // Pa
+  double shear_modulus = 0.0;   // Pa (0 = E / (2 (1 + 0.3)))
+  double yield_stress = 0.0;    // Pa, for the ring-theory default curve (0 = none)
+  double hoop_modulus = 0.0;    // Pa, E in the hoop direction for ring theory (0 = E)
+  double joint_damping_ratio = 0.0;   // of each joint spring-damper (critical = 1)
+  double critical_moment = 0.0;       // N m, joint buckling (0 = never)
+  double buckled_bending_factor = 0.05;  // residual bending stiffness after buckling
+  std::map<std::string, ContactSpec> contact;   // partner material -> law
+  std::map<std::string, FrictionSpec> friction; // partner material -> friction
+  SourceRef source;
+};
+
+// ---------------------------------------------------------------- stems
+struct Box {
+  Vec3 lo = Vec3::Zero();
+  Vec3 hi = Vec3::Zero();
+};
+
+struct PlacementSpec {
+  enum class Type { Line, Fill };
+  Type type = Type::Line;
+  // Line: first stem starts at `start` along `direction`; further stems of the group are
+  // offset by `spacing` (m) along `offset_direction`.
+  Vec3 start = Vec3::Zero();
+  Vec3 direction = Vec3::UnitX();
+  double spacing = 0.0;
+  Vec3 offset_direction = Vec3::UnitY();
+  // Fill: stems placed without overlap in the box, random or aligned with `direction`.
+  Box region;
+  bool random_orientation = true;
+  SourceRef source;
+};
+
+struct SupportSpec {
+  double at = 0.0;  // fraction of the stem length, 0 = start, 1 = end
+  // clamped: position and rotation fixed; pinned: position fixed; sliding: pinned across the
+  // stem but free to slide along the stem axis (a roller, e.g. for buckling tests).
+  enum class Type { Clamped, Pinned, Sliding };
+  Type type = Type::Clamped;
+};
+
+struct PointLoadSpec {
+  double at = 1.0;  // fraction of the stem length
+  Vec3 force = Vec3::Zero();  // N, world frame, constant
+};
+
+struct StemGroupSpec {
+  std::string material;
+  int count = 1;
+  int segments = 10;
+  Distribution length;          // m
+  Distribution outer_diameter;  // m
+  Distribution wall_thickness;  // m
+  Distribution curvature = Distribution::constant(0.0);  // 1/m, natural, in the plane of
+                                                          // `curvature_direction`
+  Vec3 curvature_direction = Vec3::UnitZ();
+  Distribution taper = Distribution::constant(1.0);  // end diameter / start diameter
+  bool damaged = false;          // starts damaged (e.g. after threshing)
+  PlacementSpec placement;
+  std::vector<SupportSpec> supports;
+  std::vector<PointLoadSpec> loads;
+  Vec3 initial_velocity = Vec3::Zero();          // m/s
+  Vec3 initial_angular_velocity = Vec3::Zero();  // rad/s, rigid-body spin of the whole stem
+  SourceRef source;
+};
+
+// ---------------------------------------------------------------- machines
+struct MotionProfileSpec {
+  enum class Type { Ramp, Cycles, Table, Crank, Hold };
+  Type type = Type::Ramp;
+  double velocity = 0.0;            // ramp, cycles: m/s or rad/s along the joint axis
+  std::vector<double> amplitudes;   // cycles: peak displacements (magnitude), each then back to 0
+  double start_time = 0.0;          // s, before which the joint holds its start position
+  std::string table_file;           // table: CSV of time, position (resolved absolute path)
+  std::vector<double> table_time, table_position;  // filled when the CSV is read
+  double radius = 0.0, rod = 0.0, rpm = 0.0;        // crank: m, m, rev/min
+  double phase = 0.0;               // crank: initial crank angle, rad
+  SourceRef source;
+};
+
+struct MotionSpec {
+  std::string joint;
+  MotionProfileSpec profile;
+  SourceRef source;
+};
+
+// ---------------------------------------------------------------- run settings
+struct SimulationSpec {
+  double duration = 0.0;        // s (required)
+  bool auto_time_step = true;
+  double time_step = 0.0;       // s when not auto
+  double safety_factor = 0.3;   // of the stable limit, for auto
+  double mass_scaling = 1.0;    // density factor
+  Vec3 gravity = Vec3::Zero();  // m/s^2
+  double global_damping = 0.0;  // 1/s
+  std::uint64_t seed = 1;
+  int history_stations = 4;     // plastic history points per segment
+};
+
+struct OutputSpec {
+  double every = 0.0;  // s between records (0 = 100 records over the run)
+  bool vtk = true;
+  bool plots = true;
+};
+
+struct ExpectSpec {
+  std::string metric;  // e.g. "peak_force.top_plate"
+  double value = 0.0;
+  double rel_tol = 0.0;
+  double abs_tol = 0.0;
+  SourceRef source;
+};
+
+struct Scenario {
+  std::string name;
+  std::string file;           // absolute path of the scenario file
+  std::string machine_file;   // absolute path of the URDF ("" = no machine)
+  std::map<std::string, std::string> packages;       // package:// name -> folder
+  std::map<std::string, std::string> link_materials; // link -> material (default "steel")
+  std::vector<MotionSpec> motion;
+  std::map<std::string, MaterialSpec> materials;
+  std::vector<StemGroupSpec> stems;
+  SimulationSpec simulation;
+  OutputSpec output;
+  std::vector<ExpectSpec> expect;
+  /// Line of every key read (dotted path -> 1-based line), for messages raised after parsing.
+  std::map<std::string, int> key_lines;
+  int line_of(const std::string& key) const {
+    const auto it = key_lines.find(key);
+    return it == key_lines.end() ? 0 : it->second;
+  }
+};
+
+}  // namespace stemsim

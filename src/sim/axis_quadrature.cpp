@@ -1,0 +1,164 @@
+#include "sim/axis_quadrature.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stemsim {
+
+namespace {
+
+// Gauss–Legendre on [-1, 1].
+constexpr std::array<double, 3> kGauss3Node = {-0.7745966692414834, 0.0, 0.7745966692414834};
+constexpr std::array<double, 3> kGauss3Weight = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+constexpr std::array<double, 2> kGauss2Node = {-0.5773502691896258, 0.5773502691896258};
+
+struct Axis {
+  Vec3 start;      // m, world
+  Vec3 direction;  // unit
+  double length;   // m
+};
+
+Axis axis_of(const Model& model, const State& state, int s) {
+  const Vec3 dir = state.orientation[s] * Vec3::UnitX();
+  const double h = model.segments.half_length[s];
+  return {state.position[s] - h * dir, dir, 2.0 * h};
+}
+
+int station_at(const Model& model, int segment, double s_over_length) {
+  const int k = model.stations_per_segment;
+  const int local = std::clamp(static_cast<int>(s_over_length * k), 0, k - 1);
+  return segment * k + local;
+}
+
+/// Intersection of [lo, hi] with {s : A s^2 + 2 B s + C < 0}; false if empty.
+bool clip_quadratic(double A, double B, double C, double& lo, double& hi) {
+  constexpr double kFlat = 1e-18;
+  if (A <= kFlat) {
+    // Parallel axes: the distance is constant (B ~ 0) or linear.
+    if (std::abs(B) <= kFlat) return C < 0.0;
+    const double root = -C / (2.0 * B);
+    if (B > 0.0) hi = std::min(hi, root); else lo = std::max(lo, root);
+    return lo < hi;
+  }
+  const double disc = B * B - A * C;
+  if (disc <= 0.0) return false;
+  const double sq = std::sqrt(disc);
+  lo = std::max(lo, (-B - sq) / A);
+  hi = std::min(hi, (-B + sq) / A);
+  return lo < hi;
+}
+
+}  // namespace
+
+void stem_pair_quadrature(const Model& model, const State& state, int a, int b,
+                          AxisQuadrature& q) {
+  q.count = 0;
+  const Axis A = axis_of(model, state, a), B = axis_of(model, state, b);
+  const double reach = model.segments.radius[a] + model.segments.radius[b];  // m
+  const Vec3 r0 = A.start - B.start;
+  const double wu = A.direction.dot(B.direction);
+  const double t0 = r0.dot(B.direction);
+  // Foot on b's axis: t(s) = t0 + s wu must lie in [0, l_b].
+  double lo = 0.0, hi = A.length;
+  if (std::abs(wu) > 1e-15) {
+    double s1 = -t0 / wu, s2 = (B.length - t0) / wu;
+    if (s1 > s2) std::swap(s1, s2);
+    lo = std::max(lo, s1);
+    hi = std::min(hi, s2);
+  } else if (t0 < 0.0 || t0 > B.length) {
+    return;
+  }
+  if (lo >= hi) return;
+  // Distance to b's line: |r_perp + s w_perp|^2 < reach^2.
+  const Vec3 r_perp = r0 - t0 * B.direction;
+  const Vec3 w_perp = A.direction - wu * B.direction;
+  if (!clip_quadratic(w_perp.squaredNorm(), r_perp.dot(w_perp), r_perp.squaredNorm() - reach * reach,
+                      lo, hi)) {
+    return;
+  }
+  const int k = model.stations_per_segment;
+  const double station_length = A.length / k;
+  for (int st = 0; st < k; ++st) {
+    const double s_lo = std::max(lo, st * station_length);
+    const double s_hi = std::min(hi, (st + 1) * station_length);
+    if (s_hi <= s_lo) continue;
+    const double mid = 0.5 * (s_lo + s_hi), half = 0.5 * (s_hi - s_lo);
+    for (int g = 0; g < 3; ++g) {
+      const double s = mid + half * kGauss3Node[g];
+      const Vec3 pa = A.start + s * A.direction;
+      const double t = std::clamp(t0 + s * wu, 0.0, B.length);
+      const Vec3 pb = B.start + t * B.direction;
+      const Vec3 gap = pa - pb;
+      const double dist = gap.norm();
+      const double overlap = reach - dist;
+      if (overlap <= 0.0 || dist <= 1e-300) continue;
+      AxisPoint& p = q.points[q.count++];
+      p.weight = half * kGauss3Weight[g];
+      p.overlap = overlap;
+      p.normal = gap / dist;
+      p.point_a = pa;
+      p.point_b = pb;
+      p.station_a = a * k + st;
+      p.station_b = station_at(model, b, t / B.length);
+    }
+  }
+}
+
+void mesh_quadrature(const Model& model, const State& state, int segment, const TriangleMesh& mesh,
+                     const Eigen::Isometry3d& link_pose, std::span<const int> candidates,
+                     AxisQuadrature& q) {
+  q.count = 0;
+  if (candidates.empty()) return;
+  const Axis A = axis_of(model, state, segment);
+  const double R = model.segments.radius[segment];
+  const int k = model.stations_per_segment;
+  const int samples = 2 * k + 1;  // station ends and midpoints
+  const Eigen::Isometry3d local_T_world = link_pose.inverse();
+  const Vec3 start_local = local_T_world * A.start;
+  const Vec3 dir_local = local_T_world.linear() * A.direction;
+  const double h = A.length / (samples - 1);  // m between samples
+
+  // Overlap d = R - signed distance, and the normal, at each sample (link frame).
+  std::array<double, 2 * 16 + 1> overlap{};
+  std::array<Vec3, 2 * 16 + 1> normal, surface;
+  bool any = false;
+  for (int i = 0; i < samples; ++i) {
+    const Vec3 p = start_local + (i * h) * dir_local;
+    const MeshPointQuery m = mesh.closest_on_mesh(p, candidates);
+    overlap[i] = R - m.signed_distance;
+    normal[i] = m.normal;
+    surface[i] = m.point;
+    any = any || overlap[i] > 0.0;
+  }
+  if (!any) return;
+  const Mat3 rot = link_pose.linear();
+  for (int i = 0; i + 1 < samples; ++i) {
+    const double d0 = overlap[i], d1 = overlap[i + 1];
+    if (d0 <= 0.0 && d1 <= 0.0) continue;
+    // The overlapping part of the piece, d linear between the samples.
+    double u_lo = 0.0, u_hi = 1.0;
+    if (d0 <= 0.0) u_lo = d0 / (d0 - d1);
+    if (d1 <= 0.0) u_hi = d0 / (d0 - d1);
+    const double u_mid = 0.5 * (u_lo + u_hi), u_half = 0.5 * (u_hi - u_lo);
+    for (int g = 0; g < 2; ++g) {
+      const double u = u_mid + u_half * kGauss2Node[g];
+      const double d = d0 + u * (d1 - d0);
+      if (d <= 0.0) continue;
+      Vec3 n = (1.0 - u) * normal[i] + u * normal[i + 1];
+      const double nn = n.norm();
+      if (nn <= 1e-300) continue;
+      n /= nn;
+      const double s = (i + u) * h;
+      AxisPoint& p = q.points[q.count++];
+      p.weight = u_half * h;
+      p.overlap = d;
+      p.normal = rot * n;
+      p.point_a = A.start + s * A.direction;
+      p.point_b = link_pose * Vec3((1.0 - u) * surface[i] + u * surface[i + 1]);
+      p.station_a = station_at(model, segment, s / A.length);
+      p.station_b = -1;
+    }
+  }
+}
+
+}  // namespace stemsim

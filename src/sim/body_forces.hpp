@@ -1,0 +1,17 @@
+#pragma once
+// Forces that act on single segments: gravity, constant point loads, global damping.
+#include "sim/model.hpp"
+#include "sim/state.hpp"
+
+namespace stemsim {
+
+struct BodyForcePower {
+  double external = 0.0;  // W, gravity and point loads on the stems
+  double damping = 0.0;   // W, dissipated by global damping (>= 0)
+};
+
+/// Adds m g, the point loads (with r x F) and the global drag -c m v, -c I omega
+/// (velocity-proportional, `global_damping` c in 1/s) to the segment forces.
+BodyForcePower apply_body_forces(const Model& model, State& state);
+
+}  // namespace stemsim

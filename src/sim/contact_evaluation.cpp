@@ -1,0 +1,189 @@
+#include "sim/contact_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "contact/friction.hpp"
+#include "contact/series_split.hpp"
+
+namespace stemsim {
+
+namespace {
+
+void add_history(ContactResult& out, int station, double d, const PairLaw& law, int partner) {
+  for (int i = 0; i < out.history_count; ++i) {
+    HistoryCandidate& h = out.history[i];
+    if (h.station == station) {
+      if (d > h.deformation) {
+        h.deformation = d;
+        h.crack_deformation = law.crack_deformation;
+        h.partner = static_cast<std::int16_t>(partner);
+      }
+      return;
+    }
+  }
+  if (out.history_count < static_cast<int>(out.history.size())) {
+    out.history[out.history_count++] = {station, d, law.crack_deformation,
+                                        static_cast<std::int16_t>(partner)};
+  }
+}
+
+/// Elastic normal force (N) at each quadrature point; returns the tangent stiffness (N/m).
+struct NormalSums {
+  double force = 0.0;      // N, sum of the point forces
+  double stiffness = 0.0;  // N/m
+  double energy = 0.0;     // J
+};
+
+NormalSums line_law_forces(const State& state, const PlasticLaw& law_a, const PlasticLaw* law_b,
+                           const ContactLaws& laws, const AxisQuadrature& q,
+                           std::array<double, AxisQuadrature::kMaxPoints>& point_force,
+                           ContactResult& out) {
+  NormalSums sums;
+  for (int i = 0; i < q.count; ++i) {
+    const AxisPoint& p = q.points[i];
+    const double dmax_a = state.d_max[p.station_a];
+    const PlasticCurveSet& ca = law_a.curves(state.damaged[p.station_a] != 0);
+    double f = 0.0, k = 0.0, e = 0.0;  // N/m, N/m^2, J/m
+    if (law_b == nullptr) {
+      // Plate / mesh: the stem takes the whole deformation.
+      f = ca.force(p.overlap, dmax_a);
+      k = ca.slope(p.overlap, dmax_a);
+      e = ca.stored_energy(p.overlap, dmax_a);
+      add_history(out, p.station_a, p.overlap, *laws.a, laws.partner_of_a);
+    } else {
+      // Stem pair: the overlap is shared in series, f_a(d_a) = f_b(d_b), d_a + d_b = delta.
+      const double dmax_b = state.d_max[p.station_b];
+      const PlasticCurveSet& cb = law_b->curves(state.damaged[p.station_b] != 0);
+      const SeriesSplit split = split_overlap(ca, dmax_a, cb, dmax_b, p.overlap);
+      f = split.force;
+      const double ka = ca.slope(split.d1, dmax_a), kb = cb.slope(split.d2, dmax_b);
+      k = (ka > 0.0 && kb > 0.0) ? ka * kb / (ka + kb) : 0.0;
+      e = ca.stored_energy(split.d1, dmax_a) + cb.stored_energy(split.d2, dmax_b);
+      add_history(out, p.station_a, split.d1, *laws.a, laws.partner_of_a);
+      add_history(out, p.station_b, split.d2, *laws.b, laws.partner_of_b);
+    }
+    point_force[i] = f * p.weight;
+    sums.force += point_force[i];
+    sums.stiffness += k * p.weight;
+    sums.energy += e * p.weight;
+  }
+  return sums;
+}
+
+/// Point laws (seed Eq. 1, 2): one force on the largest overlap, at the overlap-weighted
+/// centroid of the contact.
+template <class PointLaw>
+NormalSums point_law_force(const PointLaw& law, const AxisQuadrature& q,
+                           std::array<double, AxisQuadrature::kMaxPoints>& point_force) {
+  double deepest = 0.0, weight_sum = 0.0;
+  for (int i = 0; i < q.count; ++i) deepest = std::max(deepest, q.points[i].overlap);
+  for (int i = 0; i < q.count; ++i) {
+    const double wgt = q.points[i].overlap * q.points[i].overlap * q.points[i].weight;
+    point_force[i] = wgt;
+    weight_sum += wgt;
+  }
+  NormalSums sums;
+  sums.force = law.elastic_force(deepest);
+  sums.stiffness = law.slope(deepest);
+  sums.energy = law.stored_energy(deepest);
+  for (int i = 0; i < q.count; ++i) {
+    point_force[i] = weight_sum > 0.0 ? sums.force * point_force[i] / weight_sum : 0.0;
+  }
+  return sums;
+}
+
+}  // namespace
+
+void evaluate_contact(const Model& model, const State& state, int a, const PartnerMotion& partner,
+                      const ContactLaws& laws, const AxisQuadrature& q, double dt,
+                      ContactResult& out) {
+  out = ContactResult{};
+  if (q.count == 0 || laws.a == nullptr || !laws.a->law) return;
+  std::array<double, AxisQuadrature::kMaxPoints> point_force{};  // N per point
+
+  NormalSums sums;
+  if (laws.a->is_line_law) {
+    const auto& law_a = std::get<PlasticLaw>(*laws.a->law);
+    const PlasticLaw* law_b = nullptr;
+    if (laws.b != nullptr) {
+      law_b = std::get_if<PlasticLaw>(laws.b->law.get());
+      if (law_b == nullptr) law_b = &law_a;  // partner declared a point law: share a's curve
+    }
+    sums = line_law_forces(state, law_a, law_b, laws, q, point_force, out);
+  } else {
+    sums = std::visit(
+        [&](const auto& law) -> NormalSums {
+          using L = std::decay_t<decltype(law)>;
+          if constexpr (std::is_same_v<L, PlasticLaw>) {
+            return {};
+          } else {
+            return point_law_force(law, q, point_force);
+          }
+        },
+        *laws.a->law);
+  }
+
+  const Vec3 centre_a = state.position[a];
+  const Vec3 v_a = state.velocity[a], w_a = state.angular_velocity[a];
+  auto velocity_a = [&](const Vec3& p) { return v_a + w_a.cross(p - centre_a); };
+
+  // Elastic point forces, their centroid, and the work rate they absorb.
+  Vec3 centroid_a = Vec3::Zero(), centroid_b = Vec3::Zero(), normal = Vec3::Zero();
+  double centroid_weight = 0.0;
+  for (int i = 0; i < q.count; ++i) {
+    const AxisPoint& p = q.points[i];
+    const Vec3 f = point_force[i] * p.normal;  // N on a
+    out.force_a += f;
+    out.torque_a += (p.point_a - centre_a).cross(f);
+    out.force_b -= f;
+    out.torque_b += (p.point_b - partner.reference).cross(-f);
+    const double approach = -(velocity_a(p.point_a) - partner.point_velocity(p.point_b)).dot(p.normal);
+    out.elastic_power += point_force[i] * approach;
+    const double wgt = sums.force > 0.0 ? point_force[i] : p.weight;
+    centroid_a += wgt * p.point_a;
+    centroid_b += wgt * p.point_b;
+    normal += wgt * p.normal;
+    centroid_weight += wgt;
+  }
+  out.elastic_energy = sums.energy;
+  if (centroid_weight <= 0.0 || normal.norm() <= 1e-300) return;
+  centroid_a /= centroid_weight;
+  centroid_b /= centroid_weight;
+  normal.normalize();
+  out.active = true;
+
+  // Normal damping c = 2 zeta sqrt(k_t m_eff) on the tangent stiffness; total never attractive.
+  const double m_a = model.segments.mass[a];
+  const double m_eff = partner.mass > 0.0 ? m_a * partner.mass / (m_a + partner.mass) : m_a;
+  const double approach =
+      -(velocity_a(centroid_a) - partner.point_velocity(centroid_b)).dot(normal);  // m/s
+  const double c = 2.0 * laws.a->damping_ratio * std::sqrt(std::max(sums.stiffness, 0.0) * m_eff);
+  const double normal_total = std::max(0.0, sums.force + c * approach);  // N
+  const double damping_force = normal_total - sums.force;
+  if (damping_force != 0.0) {
+    const Vec3 f = damping_force * normal;
+    out.force_a += f;
+    out.torque_a += (centroid_a - centre_a).cross(f);
+    out.force_b -= f;
+    out.torque_b += (centroid_b - partner.reference).cross(-f);
+    out.damping_power += damping_force * approach;
+  }
+
+  // Werner–Haff friction at the contact point on a's surface.
+  if (laws.a->mu > 0.0 && normal_total > 0.0) {
+    const Vec3 contact = centroid_a - model.segments.radius[a] * normal;
+    const Vec3 v_rel = velocity_a(contact) - partner.point_velocity(contact);
+    const Vec3 v_t = tangential_velocity(v_rel, normal);
+    // Automatic viscosity: the stiffest that stays stable explicitly, 0.1 m_eff / dt.
+    const double gamma = laws.a->gamma_t > 0.0 ? laws.a->gamma_t : 0.1 * m_eff / dt;
+    const FrictionForce fr = werner_haff_friction(v_t, normal_total, laws.a->mu, gamma);
+    out.force_a += fr.force;
+    out.torque_a += (contact - centre_a).cross(fr.force);
+    out.force_b -= fr.force;
+    out.torque_b += (contact - partner.reference).cross(-fr.force);
+    out.friction_power += fr.dissipated_power;
+  }
+}
+
+}  // namespace stemsim

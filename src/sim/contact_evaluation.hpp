@@ -1,0 +1,58 @@
+#pragma once
+// One contact's forces from its axis quadrature (physics.md §2-3): the normal law per point
+// (plastic line law with history and stem-stem series split, or a point law on the largest
+// overlap), damping from restitution on the tangent stiffness, never attractive, and
+// Werner–Haff friction at the force centroid.
+#include <array>
+#include <cstdint>
+
+#include "sim/axis_quadrature.hpp"
+#include "sim/contact_matrix.hpp"
+#include "sim/model.hpp"
+#include "sim/state.hpp"
+
+namespace stemsim {
+
+/// Kinematics of the partner body: a segment or a machine link.
+struct PartnerMotion {
+  Vec3 reference = Vec3::Zero();  // m: the segment centre, or the link origin
+  Vec3 velocity = Vec3::Zero();   // m/s of the reference point
+  Vec3 angular_velocity = Vec3::Zero();  // rad/s
+  double mass = 0.0;              // kg; 0 = infinitely heavy (machine link)
+  Vec3 point_velocity(const Vec3& p) const { return velocity + angular_velocity.cross(p - reference); }
+};
+
+/// A deformation reached at a history station this step.
+struct HistoryCandidate {
+  int station = -1;
+  double deformation = 0.0;       // m, this stem's own part
+  double crack_deformation = 0.0; // m, of the law that produced it
+  std::int16_t partner = -1;      // partner index of the law (for d_p output)
+};
+
+struct ContactResult {
+  bool active = false;
+  Vec3 force_a = Vec3::Zero(), torque_a = Vec3::Zero();  // on a, about its centre
+  Vec3 force_b = Vec3::Zero(), torque_b = Vec3::Zero();  // on the partner, about its reference
+  double elastic_energy = 0.0;   // J stored
+  double elastic_power = 0.0;    // W absorbed by the elastic normal force (plastic work rate + dE)
+  double damping_power = 0.0;    // W dissipated (>= 0)
+  double friction_power = 0.0;   // W dissipated (>= 0)
+  int history_count = 0;
+  std::array<HistoryCandidate, 32> history;
+};
+
+struct ContactLaws {
+  const PairLaw* a = nullptr;  // law of segment a's stem against the partner
+  const PairLaw* b = nullptr;  // stem pairs: law of b's stem against a's material
+  int partner_of_a = -1;       // partner index a meets (b's material or the link material)
+  int partner_of_b = -1;
+};
+
+/// Evaluates the contact of segment a with its partner from the quadrature points.
+/// `dt` (s) sets the automatic Werner–Haff viscosity.
+void evaluate_contact(const Model& model, const State& state, int a, const PartnerMotion& partner,
+                      const ContactLaws& laws, const AxisQuadrature& q, double dt,
+                      ContactResult& out);
+
+}  // namespace stemsim

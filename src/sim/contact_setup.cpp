@@ -1,0 +1,111 @@
+// Joins contacts and machines to the model (physics.md §2-4): loads the URDF, binds the
+// scenario's motions to joints, compiles the contact material matrix.
+#include <set>
+
+#include "core/input_error.hpp"
+#include "machine/urdf_machine.hpp"
+#include "sim/contact_matrix.hpp"
+#include "sim/machine_model.hpp"
+#include "sim/model_extensions.hpp"
+
+namespace stemsim {
+
+namespace {
+
+constexpr const char* kDefaultLinkMaterial = "steel";
+
+std::shared_ptr<MachineModel> load_machine(const Scenario& sc) {
+  auto machine = std::make_shared<MachineModel>();
+  machine->description = load_urdf(sc.machine_file, sc.packages);
+  const MachineDescription& d = machine->description;
+  const std::size_t links = d.links.size();
+
+  machine->link_mesh.resize(links);
+  for (std::size_t l = 0; l < links; ++l) {
+    const WeldedMesh& m = d.links[l].mesh_in_link_frame;
+    if (!m.triangles.empty()) {
+      machine->link_mesh[l] = std::make_shared<const TriangleMesh>(m.vertices, m.triangles);
+    }
+  }
+
+  machine->link_material.assign(links, kDefaultLinkMaterial);
+  for (const auto& [link, material] : sc.link_materials) {
+    const int l = d.find_link(link);
+    if (l < 0) {
+      throw InputError(sc.file, sc.line_of("link_materials." + link), "link_materials." + link,
+                       "the name of a link of " + sc.machine_file, link);
+    }
+    machine->link_material[l] = material;
+  }
+
+  machine->joint_motion.resize(d.joints.size());
+  for (std::size_t i = 0; i < sc.motion.size(); ++i) {
+    const MotionSpec& m = sc.motion[i];
+    const std::string key = "motion." + std::to_string(i) + ".joint";
+    const int j = d.find_joint(m.joint);
+    const int line = m.source.line > 0 ? m.source.line : sc.line_of(key);
+    if (j < 0) {
+      std::string known;
+      for (const MachineJoint& joint : d.joints) {
+        if (joint.type != JointType::Fixed) known += (known.empty() ? "" : ", ") + joint.name;
+      }
+      throw InputError(sc.file, line, key,
+                       "a movable joint of " + sc.machine_file + " (" + known + ")", m.joint);
+    }
+    if (d.joints[j].type == JointType::Fixed) {
+      throw InputError(sc.file, line, key, "a prismatic or revolute joint", m.joint + " is fixed");
+    }
+    machine->joint_motion[j].emplace(m.profile);
+  }
+
+  // A link moves when a driven joint lies on its chain to the root (joints are in topological
+  // order: a child's joint comes after its parent's).
+  std::vector<int> carrier(links, -1);
+  for (std::size_t j = 0; j < d.joints.size(); ++j) {
+    const MachineJoint& joint = d.joints[j];
+    carrier[joint.child_link] = machine->joint_motion[j] ? static_cast<int>(j) : carrier[joint.parent_link];
+  }
+  for (std::size_t l = 0; l < links; ++l) {
+    if (carrier[l] >= 0) {
+      machine->moving_links.push_back(static_cast<int>(l));
+      machine->moving_link_joint.push_back(carrier[l]);
+    }
+  }
+  return machine;
+}
+
+bool any_contact_law(const Scenario& sc) {
+  for (const auto& [name, m] : sc.materials) {
+    if (!m.contact.empty()) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void attach_contacts_and_machine(const Scenario& sc, Model& model, State& state,
+                                 std::vector<double>& contact_stiffness) {
+  std::shared_ptr<MachineModel> machine;
+  if (!sc.machine_file.empty()) machine = load_machine(sc);
+  std::vector<std::string> link_materials;
+  if (machine) {
+    std::set<std::string> unique(machine->link_material.begin(), machine->link_material.end());
+    link_materials.assign(unique.begin(), unique.end());
+  }
+  if (machine || any_contact_law(sc)) {
+    auto matrix = std::make_shared<ContactMatrix>(sc, model, link_materials);
+    if (machine) {
+      for (const std::string& m : machine->link_material) {
+        machine->link_partner.push_back(matrix->partner_index(m));
+      }
+    }
+    contact_stiffness = matrix->max_contact_stiffness(model);
+    model.contacts = std::move(matrix);
+  }
+  if (machine) {
+    machine->joint_state(0.0, state.machine_position, state.machine_velocity);
+    model.machine = std::move(machine);
+  }
+}
+
+}  // namespace stemsim

@@ -1,0 +1,266 @@
+#include "core/parallel.hpp"
+#include "sim/contact_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/axis_quadrature.hpp"
+#include "sim/broadphase.hpp"
+#include "sim/contact_evaluation.hpp"
+#include "sim/contact_matrix.hpp"
+#include "sim/link_mesh_bvh.hpp"
+#include "sim/machine_model.hpp"
+
+namespace stemsim {
+
+namespace {
+
+/// A candidate contact: segment a with segment b, or segment a with machine link `link`.
+struct CandidateContact {
+  int a = -1;
+  int b = -1;     // segment, or -1
+  int link = -1;  // machine link, or -1
+  ContactLaws laws;
+};
+
+class DemContactStage final : public ContactStage {
+ public:
+  DemContactStage(const Model& model, const State& state);
+  ContactPower compute(const Model& model, State& state, StageTimer& timer, double dt) override;
+  void update_history(const Model& model, State& state) override;
+  double plastic_work(const Model&, const State&) const override {
+    return absorbed_elastic_work_ - stored_elastic_energy_;
+  }
+  const std::vector<LinkLoad>& link_loads() const override { return link_loads_; }
+  const std::vector<Eigen::Isometry3d>& link_poses() const override { return link_poses_; }
+  double residual_deformation(const Model& model, const State& state, int station) const override;
+
+ private:
+  void update_machine(const Model& model, State& state);
+  void rebuild_contacts(const Model& model);
+  void gather(const Model& model, State& state, ContactPower& power);
+
+  const ContactMatrix* matrix_ = nullptr;
+  const MachineModel* machine_ = nullptr;
+  std::unique_ptr<Broadphase> broadphase_;
+  std::vector<std::unique_ptr<LinkMeshBvh>> link_bvh_;  // per link, null without a mesh
+  std::vector<Eigen::Isometry3d> link_poses_;
+  std::vector<Vec3> link_velocity_, link_spin_;
+  std::vector<int> link_sensor_;  // per link: index into link_loads_, or -1
+  std::vector<LinkLoad> link_loads_;
+
+  std::vector<CandidateContact> contacts_;
+  std::vector<ContactResult> results_;
+  std::vector<int> seg_offsets_, seg_entries_;  // per segment: 2 * contact + side
+  double absorbed_elastic_work_ = 0.0;  // J, work absorbed by elastic normal forces
+  double stored_elastic_energy_ = 0.0;  // J, now
+};
+
+DemContactStage::DemContactStage(const Model& model, const State& state) {
+  matrix_ = model.contacts.get();
+  machine_ = model.machine.get();
+  std::vector<std::pair<Vec3, Vec3>> link_boxes;
+  if (machine_) {
+    const std::size_t links = machine_->description.links.size();
+    link_bvh_.resize(links);
+    link_sensor_.assign(links, -1);
+    for (std::size_t l = 0; l < links; ++l) {
+      const auto& mesh = machine_->link_mesh[l];
+      if (mesh && mesh->triangle_count() > 0) {
+        link_bvh_[l] = std::make_unique<LinkMeshBvh>(mesh);
+        link_boxes.emplace_back(mesh->local_aabb().lo, mesh->local_aabb().hi);
+      } else {
+        link_boxes.emplace_back(Vec3::Constant(1.0), Vec3::Constant(-1.0));
+      }
+    }
+    for (std::size_t k = 0; k < machine_->moving_links.size(); ++k) {
+      link_sensor_[machine_->moving_links[k]] = static_cast<int>(k);
+    }
+    link_loads_.assign(machine_->moving_links.size(), LinkLoad{});
+  }
+  double r_min = 1e300;
+  for (double r : model.segments.radius) r_min = std::min(r_min, r);
+  // Verlet skin: half the smallest radius (m); pairs are re-found when anything moved by half.
+  const double skin = model.segments.size() > 0 ? 0.5 * r_min : 1e-3;
+  broadphase_ = std::make_unique<Broadphase>(model, std::move(link_boxes), skin);
+  (void)state;
+}
+
+void DemContactStage::update_machine(const Model& model, State& state) {
+  (void)model;
+  if (!machine_) return;
+  machine_->joint_state(state.time, state.machine_position, state.machine_velocity);
+  link_poses_ = machine_->description.link_poses(state.machine_position);
+  machine_->description.link_velocities(state.machine_position, state.machine_velocity,
+                                        link_velocity_, link_spin_);
+}
+
+void DemContactStage::rebuild_contacts(const Model& model) {
+  contacts_.clear();
+  const auto& seg = model.segments;
+  const int stem_partners = static_cast<int>(model.materials.size());
+  if (matrix_) {
+    for (const SegmentPair& p : broadphase_->segment_pairs()) {
+      const int sa = seg.stem[p.a], sb = seg.stem[p.b];
+      const int ma = model.stems[sa].material, mb = model.stems[sb].material;
+      CandidateContact c;
+      c.a = p.a;
+      c.b = p.b;
+      c.laws.a = &matrix_->law(sa, mb);
+      c.laws.b = &matrix_->law(sb, ma);
+      c.laws.partner_of_a = mb;
+      c.laws.partner_of_b = ma;
+      if (!c.laws.a->law || !c.laws.b->law) continue;
+      contacts_.push_back(c);
+    }
+    for (const SegmentLinkPair& p : broadphase_->link_pairs()) {
+      if (!link_bvh_[p.link]) continue;
+      CandidateContact c;
+      c.a = p.segment;
+      c.link = p.link;
+      c.laws.partner_of_a = machine_->link_partner[p.link];
+      c.laws.a = &matrix_->law(seg.stem[p.segment], c.laws.partner_of_a);
+      if (!c.laws.a->law) continue;
+      contacts_.push_back(c);
+    }
+  }
+  (void)stem_partners;
+  // Per-segment rows of the contacts touching it, in contact order (deterministic gather).
+  const std::size_t n = seg.size();
+  seg_offsets_.assign(n + 1, 0);
+  for (const CandidateContact& c : contacts_) {
+    ++seg_offsets_[c.a + 1];
+    if (c.b >= 0) ++seg_offsets_[c.b + 1];
+  }
+  for (std::size_t s = 0; s < n; ++s) seg_offsets_[s + 1] += seg_offsets_[s];
+  seg_entries_.assign(seg_offsets_[n], 0);
+  std::vector<int> fill(seg_offsets_.begin(), seg_offsets_.end() - 1);
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    seg_entries_[fill[contacts_[k].a]++] = static_cast<int>(2 * k);
+    if (contacts_[k].b >= 0) seg_entries_[fill[contacts_[k].b]++] = static_cast<int>(2 * k + 1);
+  }
+  results_.resize(contacts_.size());
+}
+
+ContactPower DemContactStage::compute(const Model& model, State& state, StageTimer& timer,
+                                      double dt) {
+  ContactPower power;
+  timer.time(Stage::Machine, [&] { update_machine(model, state); });
+  timer.time(Stage::Broadphase, [&] {
+    if (broadphase_->update(model, state, link_poses_)) rebuild_contacts(model);
+  });
+  const double step = model.time_step > 0.0 ? model.time_step : 1e-6;
+  timer.time(Stage::Narrowphase, [&] {
+    const auto count = static_cast<long>(contacts_.size());
+#pragma omp parallel if(count >= 256)
+    {
+      AxisQuadrature q;
+      std::vector<int> triangles;
+#pragma omp for schedule(dynamic, 64)
+      for (long k = 0; k < count; ++k) {
+        const CandidateContact& c = contacts_[k];
+        PartnerMotion partner;
+        if (c.b >= 0) {
+          stem_pair_quadrature(model, state, c.a, c.b, q);
+          partner.reference = state.position[c.b];
+          partner.velocity = state.velocity[c.b];
+          partner.angular_velocity = state.angular_velocity[c.b];
+          partner.mass = model.segments.mass[c.b];
+        } else {
+          const Eigen::Isometry3d& pose = link_poses_[c.link];
+          const Eigen::Isometry3d local_T_world = pose.inverse();
+          const Vec3 half = state.orientation[c.a] * Vec3(model.segments.half_length[c.a], 0, 0);
+          const Vec3 e0 = local_T_world * (state.position[c.a] - half);
+          const Vec3 e1 = local_T_world * (state.position[c.a] + half);
+          const Vec3 r = Vec3::Constant(model.segments.radius[c.a] * 1.01);
+          link_bvh_[c.link]->candidates(e0.cwiseMin(e1) - r, e0.cwiseMax(e1) + r, triangles);
+          mesh_quadrature(model, state, c.a, link_bvh_[c.link]->mesh(), pose, triangles, q);
+          partner.reference = pose.translation();
+          partner.velocity = link_velocity_[c.link];
+          partner.angular_velocity = link_spin_[c.link];
+          partner.mass = 0.0;
+        }
+        evaluate_contact(model, state, c.a, partner, c.laws, q, step, results_[k]);
+      }
+    }
+    gather(model, state, power);
+  });
+  absorbed_elastic_work_ += power.elastic_absorbed * dt;
+  stored_elastic_energy_ = power.elastic_energy;
+  return power;
+}
+
+void DemContactStage::gather(const Model& model, State& state, ContactPower& power) {
+  const auto n = static_cast<long>(model.segments.size());
+#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
+  for (long s = 0; s < n; ++s) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (int e = seg_offsets_[s]; e < seg_offsets_[s + 1]; ++e) {
+      const ContactResult& r = results_[seg_entries_[e] / 2];
+      if (!r.active) continue;
+      if (seg_entries_[e] % 2 == 0) {
+        f += r.force_a;
+        t += r.torque_a;
+      } else {
+        f += r.force_b;
+        t += r.torque_b;
+      }
+    }
+    state.force[s] += f;
+    state.torque[s] += t;
+  }
+  for (LinkLoad& l : link_loads_) l = LinkLoad{};
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const ContactResult& r = results_[k];
+    power.elastic_energy += r.elastic_energy;
+    if (!r.active) continue;
+    ++power.contact_count;
+    power.elastic_absorbed += r.elastic_power;
+    power.damping += r.damping_power;
+    power.friction += r.friction_power;
+    const CandidateContact& c = contacts_[k];
+    if (c.link < 0) continue;
+    // The machine's work rate on the stem: the force on the stem at the link's velocity.
+    power.machine += -r.force_b.dot(link_velocity_[c.link]) - r.torque_b.dot(link_spin_[c.link]);
+    const int sensor = link_sensor_[c.link];
+    if (sensor >= 0) {
+      link_loads_[sensor].force += r.force_b;
+      link_loads_[sensor].torque += r.torque_b;
+    }
+  }
+}
+
+void DemContactStage::update_history(const Model& model, State& state) {
+  (void)model;
+  for (const ContactResult& r : results_) {
+    for (int i = 0; i < r.history_count; ++i) {
+      const HistoryCandidate& h = r.history[i];
+      if (h.deformation > state.d_max[h.station]) {
+        state.d_max[h.station] = h.deformation;
+        state.d_max_partner[h.station] = h.partner;
+      }
+      if (h.deformation > h.crack_deformation) state.damaged[h.station] = 1;
+    }
+  }
+}
+
+double DemContactStage::residual_deformation(const Model& model, const State& state,
+                                             int station) const {
+  const int partner = state.d_max_partner[station];
+  if (partner < 0 || !matrix_) return 0.0;
+  const int stem = model.segments.stem[station / model.stations_per_segment];
+  const PairLaw& pl = matrix_->law(stem, partner);
+  if (const auto* plastic = std::get_if<PlasticLaw>(pl.law.get())) {
+    return plastic->curves(state.damaged[station] != 0).residual(state.d_max[station]);
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+std::unique_ptr<ContactStage> make_contact_stage(const Model& model, const State& state) {
+  if (!model.contacts && !model.machine) return nullptr;
+  return std::make_unique<DemContactStage>(model, state);
+}
+
+}  // namespace stemsim

@@ -1,0 +1,53 @@
+#pragma once
+// The contact part of the step: broadphase, exact narrowphase, normal and friction forces,
+// load cells and plastic history (physics.md §2-4). Implemented in contact_stage.cpp.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/model.hpp"
+#include "sim/stage_timer.hpp"
+#include "sim/state.hpp"
+
+namespace stemsim {
+
+/// Force and torque the stems exert on one moving machine link (a load cell), world frame.
+struct LinkLoad {
+  Vec3 force = Vec3::Zero();   // N
+  Vec3 torque = Vec3::Zero();  // N m about the link origin
+};
+
+/// Powers and energies of the contact forces this step.
+struct ContactPower {
+  double machine = 0.0;   // W, work rate of the machine links on the stems
+  double elastic_absorbed = 0.0;  // W, work rate absorbed by the elastic normal forces
+  double damping = 0.0;   // W, dissipated by contact damping (>= 0)
+  double friction = 0.0;  // W, dissipated by friction (>= 0)
+  double elastic_energy = 0.0;  // J, recoverable energy stored in the contacts now
+  int contact_count = 0;
+};
+
+class ContactStage {
+ public:
+  virtual ~ContactStage() = default;
+  /// Adds contact forces to state.force/torque at the current positions and velocities;
+  /// `dt` (s) is the step the powers are integrated over (0 at the initial evaluation).
+  virtual ContactPower compute(const Model& model, State& state, StageTimer& timer,
+                               double dt) = 0;
+  /// Raises the plastic history (d_max, damage) with the deformations of the last compute().
+  virtual void update_history(const Model& model, State& state) = 0;
+  /// Plastic work dissipated so far (J), a function of the history.
+  virtual double plastic_work(const Model& model, const State& state) const = 0;
+  /// Load cell per moving machine link (MachineModel::moving_links order), last compute().
+  virtual const std::vector<LinkLoad>& link_loads() const = 0;
+  /// World pose of every machine link at the last compute() (empty without a machine).
+  virtual const std::vector<Eigen::Isometry3d>& link_poses() const = 0;
+  /// Residual deformation d_p (m) of a history station.
+  virtual double residual_deformation(const Model& model, const State& state,
+                                      int station) const = 0;
+};
+
+/// The stage for a model (null when the model has neither contacts nor machine).
+std::unique_ptr<ContactStage> make_contact_stage(const Model& model, const State& state);
+
+}  // namespace stemsim

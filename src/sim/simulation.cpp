@@ -1,0 +1,115 @@
+#include "sim/simulation.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "sim/body_forces.hpp"
+#include "sim/integrator.hpp"
+
+namespace stemsim {
+
+Simulation::Simulation(std::shared_ptr<const Model> model, State initial)
+    : model_(std::move(model)), state_(std::move(initial)) {
+  contacts_ = make_contact_stage(*model_, state_);
+  // Forces at t = 0 for the first half kick, and the initial energy.
+  compute_forces(0.0);
+  state_.energy.kinetic = kinetic_energy(*model_, state_);
+  state_.energy.initial_total = state_.energy.kinetic + state_.energy.elastic();
+}
+
+Simulation::~Simulation() = default;
+
+const std::vector<LinkLoad>& Simulation::link_loads() const {
+  static const std::vector<LinkLoad> none;
+  return contacts_ ? contacts_->link_loads() : none;
+}
+
+const std::vector<Eigen::Isometry3d>& Simulation::link_poses() const {
+  static const std::vector<Eigen::Isometry3d> none;
+  return contacts_ ? contacts_->link_poses() : none;
+}
+
+double Simulation::residual_deformation(int station) const {
+  return contacts_ ? contacts_->residual_deformation(*model_, state_, station) : 0.0;
+}
+
+double Simulation::plastic_work() const {
+  return contacts_ ? contacts_->plastic_work(*model_, state_) : 0.0;
+}
+
+void Simulation::compute_forces(double dt) {
+  const Model& m = *model_;
+  State& s = state_;
+  std::fill(s.force.begin(), s.force.end(), Vec3::Zero());
+  std::fill(s.torque.begin(), s.torque.end(), Vec3::Zero());
+  EnergyLedger& e = s.energy;
+
+  if (contacts_) {
+    // Machine, broadphase and narrowphase stages are timed inside the contact stage.
+    const ContactPower p = contacts_->compute(m, s, timer_, dt);
+    e.external_work += p.machine * dt;
+    e.dissipated_damping += p.damping * dt;
+    e.dissipated_friction += p.friction * dt;
+    e.elastic_contacts = p.elastic_energy;
+  }
+  timer_.time(Stage::Joints, [&] {
+    apply_joint_forces(m, s, joint_results_);
+    double stored = 0.0, dissipating = 0.0;
+    for (const JointResult& r : joint_results_) {
+      stored += r.energy;
+      dissipating += r.damping_power;
+    }
+    e.elastic_joints = stored;
+    e.dissipated_damping += dissipating * dt;
+  });
+  timer_.time(Stage::BodyForces, [&] {
+    const BodyForcePower p = apply_body_forces(m, s);
+    e.external_work += p.external * dt;
+    e.dissipated_damping += p.damping * dt;
+  });
+}
+
+void Simulation::step() {
+  const Model& m = *model_;
+  const double dt = m.time_step;
+  timer_.time(Stage::Integrate, [&] {
+    kick(m, state_, 0.5 * dt);
+    drift(m, state_, dt);
+  });
+  state_.time += dt;
+  ++state_.step;
+  compute_forces(dt);
+  timer_.time(Stage::Integrate, [&] {
+    kick(m, state_, 0.5 * dt);
+    state_.energy.kinetic = kinetic_energy(m, state_);
+  });
+  timer_.time(Stage::History, [&] {
+    if (contacts_) {
+      contacts_->update_history(m, state_);
+      state_.energy.dissipated_plastic = contacts_->plastic_work(m, state_);
+    }
+    update_joint_buckling(m, joint_results_, state_);
+  });
+  if (!std::isfinite(state_.energy.kinetic)) check_finite();
+}
+
+void Simulation::check_finite() const {
+  for (std::size_t i = 0; i < state_.position.size(); ++i) {
+    if (!state_.position[i].allFinite() || !state_.velocity[i].allFinite() ||
+        !state_.angular_momentum[i].allFinite()) {
+      const int stem = model_->segments.stem[i];
+      throw SimulationUnstable(
+          state_.time, static_cast<int>(i),
+          fmt::format("simulation became unstable at t = {:.6g} s: stem {} segment {} has a "
+                      "non-finite position or velocity (time step {:.4g} s, stable limit {:.4g} s)",
+                      state_.time, stem, model_->segments.index_in_stem[i], model_->time_step,
+                      model_->time_step_limit));
+    }
+  }
+  throw SimulationUnstable(state_.time, -1,
+                           fmt::format("simulation became unstable at t = {:.6g} s: kinetic "
+                                       "energy is not finite",
+                                       state_.time));
+}
+
+}  // namespace stemsim

@@ -1,0 +1,44 @@
+#include "sim/stable_time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace stemsim {
+
+double critical_time_step(const Model& model, const std::vector<double>& contact_stiffness,
+                          double contacts_per_segment) {
+  const auto& seg = model.segments;
+  std::vector<double> lambda_sum(seg.size(), 0.0);  // 1/s^2
+  auto translational = [&](int body, const Vec3& arm) {
+    if (body < 0) return 0.0;
+    return 1.0 / seg.mass[body] + arm.squaredNorm() / seg.inertia_body[body].y();
+  };
+  auto rotational = [&](int body, int axis) {
+    return body < 0 ? 0.0 : 1.0 / seg.inertia_body[body][axis];
+  };
+  for (const JointParams& j : model.joints) {
+    const double point = j.k_spring * (translational(j.a, j.a_local) + translational(j.b, j.b_local));
+    double lambda = point;
+    if (j.transmits_moment) {
+      const double bend = j.k_bend * (rotational(j.a, 1) + rotational(j.b, 1));
+      const double twist = j.k_torsion * (rotational(j.a, 0) + rotational(j.b, 0));
+      lambda = point + std::max(bend, twist);
+    }
+    if (j.a >= 0) lambda_sum[j.a] += lambda;
+    if (j.b >= 0) lambda_sum[j.b] += lambda;
+  }
+  double lambda_max = 0.0;
+  for (std::size_t s = 0; s < seg.size(); ++s) {
+    double l = lambda_sum[s];
+    if (s < contact_stiffness.size()) {
+      const Vec3 arm(seg.half_length[s], 0, 0);
+      l += contacts_per_segment * contact_stiffness[s] * translational(static_cast<int>(s), arm);
+    }
+    lambda_max = std::max(lambda_max, l);
+  }
+  if (lambda_max <= 0.0) return std::numeric_limits<double>::infinity();
+  return 2.0 / std::sqrt(lambda_max);
+}
+
+}  // namespace stemsim

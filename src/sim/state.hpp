@@ -1,0 +1,53 @@
+#pragma once
+// The State: everything that stepping changes (style.md: model vs state).
+#include <cstdint>
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace stemsim {
+
+struct EnergyLedger {
+  double kinetic = 0.0;          // J
+  double elastic_joints = 0.0;   // J, bond springs
+  double elastic_contacts = 0.0; // J, recoverable contact energy
+  double dissipated_damping = 0.0;   // J, joint + contact + global damping
+  double dissipated_friction = 0.0;  // J
+  double dissipated_plastic = 0.0;   // J
+  double external_work = 0.0;        // J, gravity, point loads and machines on the stems
+  double initial_total = 0.0;        // J, kinetic + elastic at t = 0
+  double elastic() const { return elastic_joints + elastic_contacts; }
+  double dissipated() const { return dissipated_damping + dissipated_friction + dissipated_plastic; }
+  /// E_kin + E_el + E_diss - W_ext - E_0: zero for a closed balance (physics.md §5).
+  double imbalance() const { return kinetic + elastic() + dissipated() - external_work - initial_total; }
+};
+
+struct State {
+  double time = 0.0;   // s
+  std::int64_t step = 0;
+
+  // Per segment (structure of arrays), world frame.
+  std::vector<Vec3> position;          // m, centre
+  std::vector<Quat> orientation;       // body -> world
+  std::vector<Vec3> velocity;          // m/s
+  std::vector<Vec3> angular_momentum;  // kg m^2/s (primary rotational state)
+  std::vector<Vec3> angular_velocity;  // rad/s (derived from angular momentum)
+  std::vector<Vec3> force;             // N, accumulated this step
+  std::vector<Vec3> torque;            // N m, about the centre
+
+  // Plastic history per station (Model::stations_per_segment per segment).
+  std::vector<double> d_max;           // m, largest deformation reached
+  std::vector<std::uint8_t> damaged;   // 0/1
+  std::vector<std::int16_t> d_max_partner;  // contact partner whose law set d_max (-1 none)
+
+  // Per joint.
+  std::vector<std::uint8_t> joint_buckled;  // 0/1
+
+  // Machine joints (indexed like the machine's driven joints).
+  std::vector<double> machine_position;  // m or rad
+  std::vector<double> machine_velocity;  // m/s or rad/s
+
+  EnergyLedger energy;
+};
+
+}  // namespace stemsim

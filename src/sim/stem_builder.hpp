@@ -1,0 +1,43 @@
+#pragma once
+// Builds the segments and joints of one stem from its sampled properties (physics.md §1).
+#include "core/vec.hpp"
+#include "scenario/scenario.hpp"
+#include "sim/model.hpp"
+#include "sim/state.hpp"
+
+namespace stemsim {
+
+/// One stem's properties after sampling its group's distributions.
+struct StemProperties {
+  double length = 0.0;          // m
+  double outer_diameter = 0.0;  // m, at the start
+  double wall_thickness = 0.0;  // m
+  double taper = 1.0;           // end diameter / start diameter
+  double curvature = 0.0;       // 1/m, natural curvature
+  int segments = 1;
+};
+
+/// Where and how the stem lies initially.
+struct StemPose {
+  Vec3 start = Vec3::Zero();       // m, first end point of the axis
+  Vec3 direction = Vec3::UnitX();  // unit, initial direction of the first segment
+  Vec3 curvature_direction = Vec3::UnitZ();  // the stem curves towards this side
+};
+
+/// Appends the stem's segments (params and initial state) and its internal joints.
+/// Returns the stem index.
+int append_stem(const StemGroupSpec& group, int group_index, int material_index,
+                const MaterialSpec& material, const StemProperties& props, const StemPose& pose,
+                Model& model, State& state);
+
+/// Adds a support (clamped or pinned joint to the world) at a fraction of a stem's length.
+void append_support(const SupportSpec& support, int stem, const MaterialSpec& material,
+                    Model& model, const State& state);
+
+/// Adds a constant point load at a fraction of a stem's length.
+void append_point_load(const PointLoadSpec& load, int stem, Model& model);
+
+/// Finds the segment and the body-frame point at a fraction (0..1) of a stem's length.
+std::pair<int, Vec3> stem_point_at(const Model& model, int stem, double fraction);
+
+}  // namespace stemsim

@@ -1,0 +1,80 @@
+#include "sim/stem_placement.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/input_error.hpp"
+#include "geometry/segment_segment.hpp"
+
+namespace stemsim {
+
+namespace {
+
+Vec3 random_unit_vector(std::mt19937_64& rng) {
+  // Uniform on the sphere: z uniform in [-1, 1], azimuth uniform.
+  std::uniform_real_distribution<double> u(-1.0, 1.0), phi(0.0, 2.0 * std::numbers::pi);
+  const double z = u(rng), a = phi(rng);
+  const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+  return {r * std::cos(a), r * std::sin(a), z};
+}
+
+/// Chord and bounding radius of a stem of natural curvature kappa: the arc's sagitta.
+PlacedStem bounding_capsule(const StemPose& pose, const StemProperties& p) {
+  const double chord_angle = p.curvature * p.length;  // rad, total turn
+  const double sagitta =
+      std::abs(p.curvature) > 0.0
+          ? (1.0 - std::cos(0.5 * std::min(std::abs(chord_angle), std::numbers::pi))) /
+                std::abs(p.curvature)
+          : 0.0;
+  const double radius = 0.5 * p.outer_diameter * std::max(1.0, p.taper) + sagitta;
+  return {pose.start, pose.start + p.length * pose.direction.normalized(), radius};
+}
+
+}  // namespace
+
+StemPose place_stem(const PlacementSpec& placement, int index, const StemProperties& props,
+                    const Vec3& curvature_direction, std::vector<PlacedStem>& placed,
+                    std::mt19937_64& rng) {
+  StemPose pose;
+  pose.curvature_direction = curvature_direction;
+  if (placement.type == PlacementSpec::Type::Line) {
+    pose.start = placement.start + index * placement.spacing * placement.offset_direction;
+    pose.direction = placement.direction.normalized();
+    placed.push_back(bounding_capsule(pose, props));
+    return pose;
+  }
+  const Box& box = placement.region;
+  constexpr int kMaxAttempts = 20000;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
+    pose.direction =
+        placement.random_orientation ? random_unit_vector(rng) : placement.direction.normalized();
+    PlacedStem trial = bounding_capsule(pose, props);
+    // Choose the stem centre so the whole capsule lies inside the box.
+    const Vec3 half = 0.5 * props.length * pose.direction.cwiseAbs() +
+                      Vec3::Constant(trial.radius);
+    const Vec3 lo = box.lo + half, hi = box.hi - half;
+    if ((hi - lo).minCoeff() < 0.0) continue;
+    const Vec3 centre(lo.x() + unit(rng) * (hi.x() - lo.x()), lo.y() + unit(rng) * (hi.y() - lo.y()),
+                      lo.z() + unit(rng) * (hi.z() - lo.z()));
+    pose.start = centre - 0.5 * props.length * pose.direction;
+    trial = bounding_capsule(pose, props);
+    bool overlaps = false;
+    for (const PlacedStem& other : placed) {
+      if (closest_segment_segment(trial.a, trial.b, other.a, other.b).distance <
+          trial.radius + other.radius) {
+        overlaps = true;
+        break;
+      }
+    }
+    if (overlaps) continue;
+    placed.push_back(trial);
+    return pose;
+  }
+  throw InputError(placement.source.file, placement.source.line, placement.source.key,
+                   "a fill region large enough for the stems without overlap",
+                   "no free place for stem " + std::to_string(index + 1) + " after " +
+                       std::to_string(kMaxAttempts) + " attempts");
+}
+
+}  // namespace stemsim
