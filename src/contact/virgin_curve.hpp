@@ -66,7 +66,7 @@ class VirginCurve {
   static constexpr double kDensificationRatio = 50.0;  // k_d / k_e
 
   /// Any LoadingSpec form; `where` is the loading block. Form::None means Derived. For Curve
-  /// and Derived, d_touch = 0 means (D - 2t)/2; every form refuses d_touch >= D (key
+  /// and Derived, d_touch = 0 means (D - 2t)/2, and d_touch >= D is refused (key
   /// "<where>.curve.d_touch").
   static VirginCurve from_loading(const LoadingSpec& loading, const StemSection& section,
                                   const MaterialSpec& material, const SourceRef& where);

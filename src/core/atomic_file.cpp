@@ -30,7 +30,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     data += n;
     left -= static_cast<std::size_t>(n);
   }
-  ::fsync(fd);
+  // No fsync: rename() is atomic for readers and for a killed process; durability across a
+  // power loss is not needed for simulation outputs and fsync per VTK frame costs seconds.
   ::close(fd);
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);

@@ -29,7 +29,7 @@ class AabbTree {
   int build(std::span<const Aabb> boxes, int first, int count);
 
   std::vector<Node> nodes_;
-  std::vector<int> order_;  // box indices, grouped by leaf
+  std::vector<int> order_;        // box indices, grouped by leaf
   std::vector<Aabb> leaf_boxes_;  // boxes in order_ order, for the leaf tests
 };
 

@@ -5,9 +5,9 @@
 namespace stemsim {
 
 struct PointSegmentClosest {
-  double t;        // segment parameter in [0,1]: point = q0 + t (q1 - q0)
-  Vec3 point;      // m, closest point on the segment
-  double distance; // m
+  double t;         // segment parameter in [0,1]: point = q0 + t (q1 - q0)
+  Vec3 point;       // m, closest point on the segment
+  double distance;  // m
 };
 
 /// Robust for a zero-length segment (returns t = 0).

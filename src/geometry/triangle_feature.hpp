@@ -7,8 +7,7 @@ namespace stemsim {
 enum class TriangleFeature { Face, Edge0, Edge1, Edge2, Vertex0, Vertex1, Vertex2 };
 
 inline bool is_edge(TriangleFeature f) {
-  return f == TriangleFeature::Edge0 || f == TriangleFeature::Edge1 ||
-         f == TriangleFeature::Edge2;
+  return f == TriangleFeature::Edge0 || f == TriangleFeature::Edge1 || f == TriangleFeature::Edge2;
 }
 inline bool is_vertex(TriangleFeature f) {
   return f == TriangleFeature::Vertex0 || f == TriangleFeature::Vertex1 ||

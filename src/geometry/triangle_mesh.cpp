@@ -135,7 +135,8 @@ void TriangleMesh::compute_pseudo_normals() {
     }
   }
   vertex_normals_.resize(vertices_.size());
-  for (std::size_t v = 0; v < vertices_.size(); ++v) vertex_normals_[v] = normalized_or_zero(sums[v]);
+  for (std::size_t v = 0; v < vertices_.size(); ++v)
+    vertex_normals_[v] = normalized_or_zero(sums[v]);
 }
 
 const Vec3& TriangleMesh::feature_pseudo_normal(int triangle, TriangleFeature feature) const {

@@ -94,17 +94,17 @@ class TriangleMesh {
   void build_edges();
   void compute_pseudo_normals();
 
-  std::vector<Vec3> vertices_;                     // m, local
+  std::vector<Vec3> vertices_;  // m, local
   std::vector<std::array<int, 3>> triangles_;
-  std::vector<Vec3> face_normals_;                 // unit or zero
-  std::vector<Vec3> vertex_normals_;               // unit or zero
+  std::vector<Vec3> face_normals_;    // unit or zero
+  std::vector<Vec3> vertex_normals_;  // unit or zero
   std::vector<MeshEdge> edges_;
-  std::vector<Vec3> edge_normals_;                 // unit or zero
-  std::vector<std::array<int, 3>> triangle_edges_; // edge index of edge k of each triangle
-  std::vector<Aabb> triangle_aabbs_;               // m, local
-  Aabb aabb_;                                      // m, local
+  std::vector<Vec3> edge_normals_;                  // unit or zero
+  std::vector<std::array<int, 3>> triangle_edges_;  // edge index of edge k of each triangle
+  std::vector<Aabb> triangle_aabbs_;                // m, local
+  Aabb aabb_;                                       // m, local
   AabbTree tree_;
-  double surface_tolerance_ = 0.0;                 // m, "on the surface" below this distance
+  double surface_tolerance_ = 0.0;  // m, "on the surface" below this distance
   int border_edges_ = 0;
   int non_manifold_edges_ = 0;
   int inconsistent_edges_ = 0;

@@ -20,7 +20,13 @@ MotionProfileSpec read_profile(const YamlValue& value, const std::filesystem::pa
   } else if (type == "cycles") {
     m.keys({"type", "velocity", "amplitudes", "start_time"});
     p.type = Type::Cycles;
-    p.velocity = m.number("velocity", Range::positive());
+    // The sign of the velocity is the direction of every stroke along the joint axis (a
+    // press closes with a negative velocity); the amplitudes are magnitudes.
+    const YamlValue velocity = m.required("velocity");
+    p.velocity = velocity.number(Range::any());
+    if (p.velocity == 0.0) {
+      velocity.fail("a non-zero number (m/s or rad/s; its sign is the stroke direction)", "0");
+    }
     p.amplitudes = m.required("amplitudes").numbers(Range::positive(), 1);
   } else if (type == "table") {
     m.keys({"type", "file"});

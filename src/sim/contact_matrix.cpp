@@ -12,7 +12,14 @@ namespace stemsim {
 
 namespace {
 
-double law_damping_ratio(const ContactSpec& spec) { return damping_ratio(spec.damping); }
+/// The solver never lets the normal force pull (physics.md §2), which raises the restitution
+/// of a given damping ratio: use the ratio that restitutes the user's e under that clamp.
+double law_damping_ratio(const ContactSpec& spec) {
+  if (spec.damping.kind == DampingSpec::Kind::Restitution) {
+    return damping_ratio_from_restitution_no_attraction(spec.damping.value);
+  }
+  return damping_ratio(spec.damping);
+}
 
 }  // namespace
 

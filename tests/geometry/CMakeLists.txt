@@ -8,5 +8,8 @@ if(TARGET stemsim_geometry)
     mesh_signed_distance_test.cpp
     mesh_sign_concave_test.cpp)
   target_link_libraries(geometry_tests PRIVATE stemsim_geometry GTest::gtest_main)
+  # The brute-force references (dense sampling over thousands of configurations) take minutes
+  # unoptimised: the test code itself is optimised in every build type.
+  target_compile_options(geometry_tests PRIVATE -O2)
   gtest_discover_tests(geometry_tests)
 endif()

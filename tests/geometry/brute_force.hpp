@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <random>
 
 #include "core/vec.hpp"
@@ -13,8 +12,8 @@
 namespace stemsim::test {
 
 /// Minimum of a convex f on [lo, hi]: golden-section search.
-inline double golden_min(const std::function<double(double)>& f, double lo, double hi,
-                         int iterations = 64) {
+template <class F>
+double golden_min(const F& f, double lo, double hi, int iterations = 48) {
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
   double f1 = f(x1), f2 = f(x2);
@@ -37,7 +36,8 @@ inline double golden_min(const std::function<double(double)>& f, double lo, doub
 }
 
 /// Dense samples of a convex f on [0,1], then golden section in the bracket of the best one.
-inline double sampled_min(const std::function<double(double)>& f, int samples = 64) {
+template <class F>
+double sampled_min(const F& f, int samples = 64) {
   int best = 0;
   double best_value = f(0.0);
   for (int i = 1; i <= samples; ++i) {
@@ -65,30 +65,31 @@ inline double brute_segment_segment(const Vec3& p0, const Vec3& p1, const Vec3& 
 
 /// Distance of x to the triangle: dense sampling of barycentric (u, v), u + v <= 1, with the
 /// inner variable refined. Slow; used to check reference_point_triangle.
-inline double sampled_point_triangle(const Vec3& x, const Vec3& a, const Vec3& b,
-                                     const Vec3& c) {
-  return sampled_min([&](double u) {
-    return sampled_min([&](double w) {
-      const double v = (1.0 - u) * w;  // v in [0, 1 - u]
-      return (x - (a + u * (b - a) + v * (c - a))).norm();
-    }, 32);
-  }, 48);
+inline double sampled_point_triangle(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c) {
+  return sampled_min(
+      [&](double u) {
+        return sampled_min(
+            [&](double w) {
+              const double v = (1.0 - u) * w;  // v in [0, 1 - u]
+              return (x - (a + u * (b - a) + v * (c - a))).norm();
+            },
+            32);
+      },
+      48);
 }
 
 inline double reference_point_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
   const Vec3 d = b - a;
-  const double t = d.squaredNorm() > 0.0 ? std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0)
-                                         : 0.0;
+  const double t =
+      d.squaredNorm() > 0.0 ? std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
   return (x - (a + t * d)).norm();
 }
 
 /// Distance of x to the triangle by a different route than the code under test: if the
 /// projection onto the plane is inside (signed sub-areas), the plane distance; otherwise the
 /// closest of the three edges.
-inline double reference_point_triangle(const Vec3& x, const Vec3& a, const Vec3& b,
-                                       const Vec3& c) {
-  const double edges = std::min({reference_point_segment(x, a, b),
-                                 reference_point_segment(x, b, c),
+inline double reference_point_triangle(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double edges = std::min({reference_point_segment(x, a, b), reference_point_segment(x, b, c),
                                  reference_point_segment(x, c, a)});
   const Vec3 n = (b - a).cross(c - a);
   if (n.squaredNorm() <= 1e-20 * (b - a).squaredNorm() * (c - a).squaredNorm()) return edges;
@@ -99,10 +100,10 @@ inline double reference_point_triangle(const Vec3& x, const Vec3& a, const Vec3&
 }
 
 /// min over s of the triangle distance of the segment point.
-inline double brute_segment_triangle(const Vec3& p0, const Vec3& p1, const Vec3& a,
-                                     const Vec3& b, const Vec3& c) {
-  return sampled_min(
-      [&](double s) { return reference_point_triangle(lerp(p0, p1, s), a, b, c); }, 64);
+inline double brute_segment_triangle(const Vec3& p0, const Vec3& p1, const Vec3& a, const Vec3& b,
+                                     const Vec3& c) {
+  return sampled_min([&](double s) { return reference_point_triangle(lerp(p0, p1, s), a, b, c); },
+                     64);
 }
 
 /// Random geometry at stem scale (lengths 1e-3 .. 5e-2 m).

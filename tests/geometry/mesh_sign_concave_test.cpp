@@ -23,8 +23,8 @@ struct Prism {
 TriangleMesh extrude(const Prism& p) {
   const int n = static_cast<int>(p.polygon.size());
   std::vector<Vec3> v;
-  for (const auto& q : p.polygon) v.emplace_back(q.x(), q.y(), 0.0);         // 0..n-1 bottom
-  for (const auto& q : p.polygon) v.emplace_back(q.x(), q.y(), p.height);    // n..2n-1 top
+  for (const auto& q : p.polygon) v.emplace_back(q.x(), q.y(), 0.0);       // 0..n-1 bottom
+  for (const auto& q : p.polygon) v.emplace_back(q.x(), q.y(), p.height);  // n..2n-1 top
   std::vector<std::array<int, 3>> t;
   for (const auto& c : p.cap) {
     t.push_back({c[0] + n, c[1] + n, c[2] + n});  // top, +z
@@ -61,12 +61,14 @@ void check_signs(const Prism& prism, const Vec3& focus, double spread, unsigned 
                                 g.uniform(-spread, spread));
     double unsigned_distance = std::numeric_limits<double>::infinity();
     for (const auto& t : mesh.triangles()) {
-      unsigned_distance = std::min(unsigned_distance, test::reference_point_triangle(
-          p, mesh.vertices()[t[0]], mesh.vertices()[t[1]], mesh.vertices()[t[2]]));
+      unsigned_distance =
+          std::min(unsigned_distance,
+                   test::reference_point_triangle(p, mesh.vertices()[t[0]], mesh.vertices()[t[1]],
+                                                  mesh.vertices()[t[2]]));
     }
     if (unsigned_distance < 1e-9) continue;  // on the boundary: either sign is right
-    const bool is_inside = inside_polygon(prism.polygon, p.x(), p.y()) && p.z() > 0.0 &&
-                           p.z() < prism.height;
+    const bool is_inside =
+        inside_polygon(prism.polygon, p.x(), p.y()) && p.z() > 0.0 && p.z() < prism.height;
     const MeshPointQuery q = mesh.closest_on_mesh(p);
     EXPECT_NEAR(std::abs(q.signed_distance), unsigned_distance, 1e-15) << p.transpose();
     EXPECT_EQ(q.signed_distance < 0.0, is_inside) << p.transpose();

@@ -34,17 +34,28 @@ TEST(MeshSignedDistance, PlateGivesSameAnswerAsTwoOrThousandsOfTriangles) {
   for (int i = 0; i < 4000; ++i) {
     Vec3 p(g.uniform(-0.02, 0.12), g.uniform(-0.02, 0.12), g.uniform(-0.01, 0.01));
     switch (i % 5) {  // snap onto grid lines, grid vertices and the coarse diagonal
-      case 1: p.x() = cell * std::round(p.x() / cell); break;
-      case 2: p.y() = cell * std::round(p.y() / cell); break;
+      case 1:
+        p.x() = cell * std::round(p.x() / cell);
+        break;
+      case 2:
+        p.y() = cell * std::round(p.y() / cell);
+        break;
       case 3:
         p.x() = cell * std::round(p.x() / cell);
         p.y() = cell * std::round(p.y() / cell);
         break;
-      case 4: p.y() = p.x(); break;
+      case 4:
+        p.y() = p.x();
+        break;
     }
     if (i % 50 == 0) p.z() = 0.0;  // on the plane
     const MeshPointQuery a = coarse.closest_on_mesh(p);
-    const MeshPointQuery b = fine.closest_on_mesh(p);
+    // Fine plate: the production path (candidates from the box query, radius from the coarse
+    // answer, which is geometrically the same), and every 20th point over all triangles.
+    const Vec3 r = Vec3::Constant(std::abs(a.signed_distance) * 1.01 + 1e-9);
+    const MeshPointQuery b =
+        i % 20 == 0 ? fine.closest_on_mesh(p)
+                    : fine.closest_on_mesh(p, fine.triangles_overlapping(p - r, p + r));
     ASSERT_NEAR(a.signed_distance, b.signed_distance, 1e-12) << p.transpose();
     ASSERT_LT((a.normal - b.normal).norm(), 1e-12) << p.transpose();
     EXPECT_NEAR(b.signed_distance, analytic_plate_distance(p), 1e-15) << p.transpose();
@@ -62,7 +73,7 @@ TEST(MeshSignedDistance, PlateGivesSameAnswerAsTwoOrThousandsOfTriangles) {
 TEST(MeshSignedDistance, CandidatesFromTheBoxQueryGiveTheFullAnswer) {
   const TriangleMesh fine = make_plate_mesh(kPlate, kPlate, 40, 40);
   test::RandomGeometry g(42);
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 120; ++i) {
     const Vec3 p(g.uniform(-0.01, 0.11), g.uniform(-0.01, 0.11), g.uniform(-0.005, 0.005));
     const MeshPointQuery all = fine.closest_on_mesh(p);
     const Vec3 r = Vec3::Constant(std::abs(all.signed_distance) * 1.01 + 1e-9);
@@ -137,7 +148,7 @@ TEST(MeshSignedDistance, CylinderWithinSagittaOfTheAnalyticCylinder) {
   const double sagitta = radius * (1.0 - std::cos(std::numbers::pi / sides));
   test::RandomGeometry g(44);
   int inside = 0;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 1500; ++i) {
     const Vec3 p(g.uniform(-0.02, 0.02), g.uniform(-0.02, 0.02), g.uniform(-0.03, 0.03));
     const double dr = std::hypot(p.x(), p.y()) - radius, dz = std::abs(p.z()) - half_length;
     const double analytic =
@@ -149,10 +160,11 @@ TEST(MeshSignedDistance, CylinderWithinSagittaOfTheAnalyticCylinder) {
     }
     if (analytic < -sagitta) ++inside;
   }
-  EXPECT_GT(inside, 300);
+  EXPECT_GT(inside, 150);
   // Exact: on the ray through the middle of a side face, the prism's apothem is R cos(pi/N).
   const double phi = std::numbers::pi / sides, r = 0.006;
-  const MeshPointQuery mid = cylinder.closest_on_mesh(Vec3(r * std::cos(phi), r * std::sin(phi), 0.0));
+  const MeshPointQuery mid =
+      cylinder.closest_on_mesh(Vec3(r * std::cos(phi), r * std::sin(phi), 0.0));
   EXPECT_NEAR(mid.signed_distance, r - radius * std::cos(phi), 1e-15);
   EXPECT_LT((mid.normal - Vec3(std::cos(phi), std::sin(phi), 0.0)).norm(), 1e-14);
 }

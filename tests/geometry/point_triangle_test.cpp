@@ -64,7 +64,8 @@ TEST(PointTriangle, DegenerateTriangleUsesItsEdges) {
 TEST(PointTriangle, RandomPointsMatchDenseSamplingAndFeatureIsConsistent) {
   test::RandomGeometry g(11);
   for (int i = 0; i < 300; ++i) {
-    const Vec3 a = g.point(0.01), b = a + g.length() * g.direction(), c = a + g.length() * g.direction();
+    const Vec3 a = g.point(0.01), b = a + g.length() * g.direction(),
+               c = a + g.length() * g.direction();
     const Vec3 p = g.point(0.03);
     const PointTriangleClosest r = closest_point_triangle(p, a, b, c);
     const double sampled = test::sampled_point_triangle(p, a, b, c);

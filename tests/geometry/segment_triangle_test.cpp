@@ -85,7 +85,8 @@ TEST(SegmentTriangle, SegmentParallelToThePlane) {
     Config k = random_triangle(g, Vec3::Zero(), Vec3::Zero());
     const Vec3 n = (k.b - k.a).cross(k.c - k.a).normalized();
     const double height = g.uniform(0, 1) < 0.2 ? 0.0 : g.uniform(-0.01, 0.01);  // in plane too
-    const Vec3 start = k.a + (k.b - k.a) * g.uniform(-0.5, 1.5) + (k.c - k.a) * g.uniform(-0.5, 1.5);
+    const Vec3 start =
+        k.a + (k.b - k.a) * g.uniform(-0.5, 1.5) + (k.c - k.a) * g.uniform(-0.5, 1.5);
     k.p0 = start + height * n;
     k.p1 = k.p0 + g.length() * g.perpendicular(n);
     return k;
@@ -99,8 +100,7 @@ TEST(SegmentTriangle, DegenerateSegmentsAndTriangles) {
   });
   run(300, 25, [](test::RandomGeometry& g) {  // collinear "triangle"
     const Vec3 p0 = g.point(0.02), a = g.point(0.01), d = g.direction();
-    return Config{p0, p0 + g.length() * g.direction(), a, a + g.length() * d,
-                  a - g.length() * d};
+    return Config{p0, p0 + g.length() * g.direction(), a, a + g.length() * d, a - g.length() * d};
   });
   run(300, 26, [](test::RandomGeometry& g) {  // segment touching the plane with an endpoint
     Config k = random_triangle(g, Vec3::Zero(), Vec3::Zero());

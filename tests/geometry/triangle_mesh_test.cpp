@@ -27,9 +27,10 @@ TEST(TriangleMesh, CubeTopologyIsClosedAndConsistent) {
   }
   // Face normals point away from the centre.
   for (int t = 0; t < 12; ++t) {
-    const Vec3 centroid = (cube.vertices()[cube.triangles()[t][0]] +
-                           cube.vertices()[cube.triangles()[t][1]] +
-                           cube.vertices()[cube.triangles()[t][2]]) / 3.0;
+    const Vec3 centroid =
+        (cube.vertices()[cube.triangles()[t][0]] + cube.vertices()[cube.triangles()[t][1]] +
+         cube.vertices()[cube.triangles()[t][2]]) /
+        3.0;
     EXPECT_GT(cube.face_normal(t).dot(centroid), 0.0);
     EXPECT_NEAR(cube.face_normal(t).norm(), 1.0, 1e-15);
   }
