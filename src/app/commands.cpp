@@ -1,6 +1,7 @@
 #include "app/commands.hpp"
 
 #include <filesystem>
+#include <yaml-cpp/yaml.h>
 #include <fmt/format.h>
 
 #include "app/run_scenario.hpp"
@@ -47,12 +48,25 @@ int check_command(const CheckCommand& cmd) {
 }
 
 namespace {
+/// A folder holds scenarios and their parameter files: a scenario is a YAML map with `stems`.
+bool looks_like_scenario(const fs::path& file) {
+  try {
+    const YAML::Node root = YAML::LoadFile(file.string());
+    return root.IsMap() && root["stems"];
+  } catch (const YAML::Exception&) {
+    return true;  // let the scenario reader report the syntax error properly
+  }
+}
+
 void collect_scenarios(const fs::path& p, std::vector<fs::path>& out) {
   if (fs::is_directory(p)) {
     std::vector<fs::path> found;
     for (const auto& e : fs::recursive_directory_iterator(p)) {
-      if (e.is_regular_file() && (e.path().extension() == ".yaml" || e.path().extension() == ".yml"))
+      if (e.is_regular_file() &&
+          (e.path().extension() == ".yaml" || e.path().extension() == ".yml") &&
+          looks_like_scenario(e.path())) {
         found.push_back(e.path());
+      }
     }
     std::sort(found.begin(), found.end());
     out.insert(out.end(), found.begin(), found.end());
@@ -70,19 +84,7 @@ int regress_command(const RegressCommand& cmd) {
   }
   int failed = 0, passed = 0, skipped = 0;
   for (const fs::path& f : files) {
-    Scenario sc;
-    try {
-      sc = read_scenario(f);
-    } catch (const InputError& e) {
-      // Folders may hold parameter files that are not scenarios: only a file with `expect:`
-      // counts; a real scenario that fails to parse is an error.
-      if (!cmd.paths.empty() && fs::is_directory(cmd.paths.front()) &&
-          e.key() == "name") {
-        ++skipped;
-        continue;
-      }
-      throw;
-    }
+    const Scenario sc = read_scenario(f);
     if (sc.expect.empty()) {
       ++skipped;
       continue;

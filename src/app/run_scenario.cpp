@@ -16,6 +16,8 @@
 #include "sim/machine_model.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/simulation.hpp"
+#include "sim/stem_builder.hpp"
+#include "core/input_error.hpp"
 
 namespace stemsim {
 
@@ -107,15 +109,50 @@ Summary make_summary(const Scenario& sc, const Simulation& sim, const SensorLog&
   return out;
 }
 
+/// World position of each probe (a fraction along a stem).
+std::vector<Vec3> probe_positions(const Scenario& sc, const Simulation& sim) {
+  std::vector<Vec3> out;
+  for (const ProbeSpec& p : sc.output.probes) {
+    const auto [segment, local] = stem_point_at(sim.model(), p.stem, p.at);
+    out.push_back(sim.state().position[segment] + sim.state().orientation[segment] * local);
+  }
+  return out;
+}
+
+void check_probes(const Scenario& sc, const Model& m) {
+  for (std::size_t i = 0; i < sc.output.probes.size(); ++i) {
+    const ProbeSpec& p = sc.output.probes[i];
+    if (p.stem >= static_cast<int>(m.stems.size())) {
+      throw InputError(p.source.file, p.source.line, p.source.key + ".stem",
+                       "a stem index below " + std::to_string(m.stems.size()),
+                       std::to_string(p.stem));
+    }
+  }
+}
+
+nlohmann::json probes_json(const Scenario& sc, const std::vector<Vec3>& start,
+                           const std::vector<Vec3>& end) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t i = 0; i < sc.output.probes.size(); ++i) {
+    const Vec3 d = end[i] - start[i];
+    out[sc.output.probes[i].name] = {{"x", end[i].x()},  {"y", end[i].y()},  {"z", end[i].z()},
+                                     {"dx", d.x()},      {"dy", d.y()},      {"dz", d.z()},
+                                     {"displacement", d.norm()}};
+  }
+  return out;
+}
+
 }  // namespace
 
 RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const int threads = omp_get_max_threads();
   BuiltScenario built = build_scenario(sc);  // throws InputError before anything is written
+  check_probes(sc, *built.model);
   fs::create_directories(options.out_dir);
   Simulation sim(built.model, std::move(built.state));
   const Model& m = sim.model();
+  const std::vector<Vec3> probes_start = probe_positions(sc, sim);
 
   SensorLog log(moving_link_names(m));
   std::optional<VtkSeries> vtk;
@@ -159,14 +196,20 @@ RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
   Summary summary = make_summary(sc, sim, log, wall, threads);
   if (exit_code == 3) summary.extra["unstable"] = failure;
   // Expectations are evaluated on the summary document itself.
-  nlohmann::json doc = summary_to_json(summary);
+  const nlohmann::json probes = probes_json(sc, probes_start, probe_positions(sc, sim));
+  auto document = [&] {
+    nlohmann::json d = summary_to_json(summary);
+    if (!probes.empty()) d["probes"] = probes;
+    return d;
+  };
+  nlohmann::json doc = document();
   bool all_passed = true;
   for (const ExpectSpec& x : sc.expect) {
     ExpectResult r = evaluate_expectation(doc, x.metric, x.value, x.rel_tol, x.abs_tol);
     all_passed = all_passed && r.passed;
     summary.expect.push_back(r);
   }
-  doc = summary_to_json(summary);
+  doc = document();
 
   if (exit_code != 3) write_stems_csv(options.out_dir / "stems.csv", segment_records(sim));
   if (!log.link_names().empty()) {

@@ -25,11 +25,24 @@ SimulationSpec read_simulation(const YamlValue& value) {
 
 OutputSpec read_output(const YamlValue& value) {
   const YamlMap m = value.map();
-  m.keys({"every", "vtk", "plots"});
+  m.keys({"every", "vtk", "plots", "probes"});
   OutputSpec o;
   o.every = m.number_or("every", Range::non_negative(), 0.0);
   if (const auto v = m.optional("vtk")) o.vtk = v->boolean();
   if (const auto v = m.optional("plots")) o.plots = v->boolean();
+  if (const auto probes = m.optional("probes")) {
+    for (const YamlValue& item : probes->items()) {
+      const YamlMap pm = item.map();
+      pm.keys({"name", "stem", "at"});
+      ProbeSpec probe;
+      probe.source = item.source();
+      probe.name = pm.text("name");
+      if (probe.name.empty()) pm.required("name").fail("a probe name, e.g. tip");
+      if (const auto st = pm.optional("stem")) probe.stem = st->integer(0, 1 << 30);
+      probe.at = pm.number("at", Range::closed(0.0, 1.0));
+      o.probes.push_back(probe);
+    }
+  }
   return o;
 }
 

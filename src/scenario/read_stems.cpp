@@ -57,9 +57,10 @@ SupportSpec read_support(const YamlValue& value) {
   m.keys({"at", "type"});
   SupportSpec s;
   s.at = read_fraction(m.required("at"));
-  s.type = m.required("type").choice({"clamped", "pinned"}) == "clamped"
-               ? SupportSpec::Type::Clamped
-               : SupportSpec::Type::Pinned;
+  const std::string type = m.required("type").choice({"clamped", "pinned", "sliding"});
+  s.type = type == "clamped"  ? SupportSpec::Type::Clamped
+           : type == "pinned" ? SupportSpec::Type::Pinned
+                              : SupportSpec::Type::Sliding;
   return s;
 }
 

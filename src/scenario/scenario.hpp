@@ -207,10 +207,20 @@ struct SimulationSpec {
   int history_stations = 4;     // plastic history points per segment
 };
 
+/// A point on a stem whose position and displacement the summary reports
+/// (`probes.<name>.dx` etc.), e.g. a cantilever tip.
+struct ProbeSpec {
+  std::string name;
+  int stem = 0;      // stem index in creation order
+  double at = 1.0;   // fraction of the stem length
+  SourceRef source;
+};
+
 struct OutputSpec {
   double every = 0.0;  // s between records (0 = 100 records over the run)
   bool vtk = true;
   bool plots = true;
+  std::vector<ProbeSpec> probes;
 };
 
 struct ExpectSpec {

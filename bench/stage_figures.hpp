@@ -1,0 +1,42 @@
+#pragma once
+// Timed stepping of one bed: whole-step and per-stage wall time (sim.timer() stages) for a
+// thread count, as segment-steps per second.
+#include <array>
+#include <memory>
+
+#include "sim/model.hpp"
+#include "sim/stage_timer.hpp"
+#include "sim/state.hpp"
+
+namespace stemsim::bench {
+
+/// The stages a step is made of (Sensors and Output are not part of Simulation::step).
+inline constexpr std::array<Stage, 7> kStepStages = {
+    Stage::Machine, Stage::Joints,     Stage::BodyForces, Stage::Broadphase,
+    Stage::Narrowphase, Stage::Integrate, Stage::History};
+
+struct StageFigures {
+  int threads = 1;
+  long steps = 0;
+  long segments = 0;
+  double wall_seconds = 0.0;  // s, the whole loop of steps
+  std::array<double, static_cast<int>(Stage::Count)> stage_seconds{};  // s per stage, summed
+
+  double segment_steps_per_second() const {
+    return wall_seconds > 0.0 ? static_cast<double>(segments) * steps / wall_seconds : 0.0;
+  }
+  double stage_segment_steps_per_second(Stage s) const {
+    const double t = stage_seconds[static_cast<int>(s)];
+    return t > 0.0 ? static_cast<double>(segments) * steps / t : 0.0;
+  }
+};
+
+/// Steps a fresh Simulation from `start` with `threads` OpenMP threads: `warmup` untimed
+/// steps, then `steps` timed ones. `end` (if not null) receives the final state.
+StageFigures time_steps(std::shared_ptr<const Model> model, const State& start, int threads,
+                        long warmup, long steps, State* end);
+
+/// One table row per stage, and the whole step.
+void print_stage_table(const StageFigures& f);
+
+}  // namespace stemsim::bench

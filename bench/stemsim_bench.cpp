@@ -1,0 +1,40 @@
+// stemsim_bench: see bench/README.md.
+#include <chrono>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "bench_scene.hpp"
+#include "sim/simulation.hpp"
+#include "stage_figures.hpp"
+
+using namespace stemsim;
+using namespace stemsim::bench;
+
+int main(int argc, char** argv) {
+  const std::string yaml = STEMSIM_BENCH_YAML;
+  const int stems = argc > 1 ? std::atoi(argv[1]) : 0;
+  const long settle = argc > 2 ? std::atol(argv[2]) : 1000;
+  auto t0 = std::chrono::steady_clock::now();
+  BenchScene scene = load_bench_scene(yaml, LawChoice::Plastic, stems);
+  auto t1 = std::chrono::steady_clock::now();
+  const Model& m = *scene.built.model;
+  fmt::print("built {} segments in {:.2f} s, dt {:.3g} s (limit {:.3g})\n", m.segments.size(),
+             std::chrono::duration<double>(t1 - t0).count(), m.time_step, m.time_step_limit);
+  omp_set_num_threads(2);
+  Simulation sim(scene.built.model, scene.built.state);
+  for (long i = 0; i < settle; ++i) {
+    sim.step();
+    if (i % 100 == 99) {
+      const State& s = sim.state();
+      double zmax = -1, zmean = 0;
+      for (const auto& p : s.position) { zmax = std::max(zmax, p.z()); zmean += p.z(); }
+      zmean /= s.position.size();
+      fmt::print("step {} t {:.4f} plate {:.4f} zmax {:.4f} zmean {:.4f} Ek {:.3g} load {:.3g}\n",
+                 i + 1, s.time, s.machine_position.empty() ? 0.0 : s.machine_position.back(), zmax,
+                 zmean, s.energy.kinetic,
+                 sim.link_loads().empty() ? 0.0 : sim.link_loads()[0].force.z());
+    }
+  }
+  return 0;
+}
