@@ -23,7 +23,7 @@ stems:
     outer_diameter: 0.0035
     wall_thickness: 0.0005
     segments: 10
-    placement: {type: fill, region: {box: [[-0.1, -0.1, 0.0], [0.1, 0.1, 0.3]]}, orientation: random}
+    placement: {type: fill, region: {box: [[-0.1, -0.1, 0.0], [0.1, 0.1, 0.2]]}, orientation: random}
     initial_velocity: [0, 0, -1.0]
 simulation:
   duration: 1.0

@@ -35,6 +35,11 @@ PointTriangleClosest make(const Vec3& p, const Vec3& q, TriangleFeature f) {
 PointTriangleClosest closest_point_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
                                             const Vec3& c) {
   if (is_degenerate_triangle(a, b, c)) return closest_on_triangle_edges(p, {a, b, c});
+  return closest_point_proper_triangle(p, a, b, c);
+}
+
+PointTriangleClosest closest_point_proper_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
+                                                   const Vec3& c) {
 
   // Ericson §5.1.5 ClosestPtPointTriangle; regions tested vertex -> edge -> face.
   const Vec3 ab = b - a;

@@ -21,4 +21,9 @@ PointTriangleClosest closest_point_triangle(const Vec3& p, const Vec3& a, const 
 /// True when the triangle has (numerically) no area: sin^2 of its angle at a <= 1e-24.
 bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c);
 
+/// The same for a triangle known to have non-zero area (TriangleMesh skips degenerate ones
+/// once, at construction), without the degeneracy test.
+PointTriangleClosest closest_point_proper_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
+                                                   const Vec3& c);
+
 }  // namespace stemsim

@@ -154,8 +154,12 @@ MeshPointQuery TriangleMesh::closest_on_mesh(const Vec3& p,
   for (const int t : candidate_triangles) {
     if (is_degenerate(t)) continue;
     const auto& tri = triangles_[t];
+    // The distance to a triangle is at least the distance to its plane: skip triangles that
+    // cannot beat (or tie) the best so far. On a flat plate this leaves one full test.
+    const double plane = std::abs(face_normals_[t].dot(p - vertices_[tri[0]]));
+    if (plane >= best) continue;
     const PointTriangleClosest r =
-        closest_point_triangle(p, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
+        closest_point_proper_triangle(p, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
     if (r.distance < best) {
       best = r.distance;
       q.point = r.point;

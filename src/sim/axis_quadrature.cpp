@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
 
 namespace stemsim {
 
@@ -118,13 +120,33 @@ void mesh_quadrature(const Model& model, const State& state, int segment, const 
   const Vec3 dir_local = local_T_world.linear() * A.direction;
   const double h = A.length / (samples - 1);  // m between samples
 
+  // Only triangles within R of the axis can overlap it: if none, there is no contact. The
+  // samples then query these few; a sample none of them reaches falls back to all candidates
+  // (its overlap is negative either way, but it places the contact edge).
+  thread_local std::vector<int> near;
+  near.clear();
+  const Vec3 end_local = start_local + A.length * dir_local;
+  const auto& tri = mesh.triangles();
+  const auto& vtx = mesh.vertices();
+  for (const int t : candidates) {
+    if (mesh.is_degenerate(t)) continue;
+    // Conservative: both axis ends farther than R from the triangle's plane, on one side.
+    const Vec3& n = mesh.face_normal(t);
+    const Vec3& a = vtx[tri[t][0]];
+    const double h0 = n.dot(start_local - a), h1 = n.dot(end_local - a);
+    if ((h0 > R && h1 > R) || (h0 < -R && h1 < -R)) continue;
+    near.push_back(t);
+  }
+  if (near.empty()) return;
+
   // Overlap d = R - signed distance, and the normal, at each sample (link frame).
   std::array<double, 2 * 16 + 1> overlap{};
   std::array<Vec3, 2 * 16 + 1> normal, surface;
   bool any = false;
   for (int i = 0; i < samples; ++i) {
     const Vec3 p = start_local + (i * h) * dir_local;
-    const MeshPointQuery m = mesh.closest_on_mesh(p, candidates);
+    MeshPointQuery m = mesh.closest_on_mesh(p, near);
+    if (!std::isfinite(m.signed_distance)) m = mesh.closest_on_mesh(p, candidates);
     overlap[i] = R - m.signed_distance;
     normal[i] = m.normal;
     surface[i] = m.point;

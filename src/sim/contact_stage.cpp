@@ -21,6 +21,7 @@ struct CandidateContact {
   int b = -1;     // segment, or -1
   int link = -1;  // machine link, or -1
   ContactLaws laws;
+  int triangles_begin = 0, triangles_end = 0;  // mesh candidates in `triangles_` (link pairs)
 };
 
 class DemContactStage final : public ContactStage {
@@ -37,7 +38,7 @@ class DemContactStage final : public ContactStage {
 
  private:
   void update_machine(const Model& model, State& state);
-  void rebuild_contacts(const Model& model);
+  void rebuild_contacts(const Model& model, const State& state);
   void gather(const Model& model, State& state, ContactPower& power);
 
   const ContactMatrix* matrix_ = nullptr;
@@ -50,6 +51,7 @@ class DemContactStage final : public ContactStage {
   std::vector<LinkLoad> link_loads_;
 
   std::vector<CandidateContact> contacts_;
+  std::vector<int> triangles_;  // candidate triangles of all link contacts, valid until rebuild
   std::vector<ContactResult> results_;
   std::vector<int> seg_offsets_, seg_entries_;  // per segment: 2 * contact + side
   double absorbed_elastic_work_ = 0.0;  // J, work absorbed by elastic normal forces
@@ -95,8 +97,10 @@ void DemContactStage::update_machine(const Model& model, State& state) {
                                         link_velocity_, link_spin_);
 }
 
-void DemContactStage::rebuild_contacts(const Model& model) {
+void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   contacts_.clear();
+  triangles_.clear();
+  std::vector<int> found;
   const auto& seg = model.segments;
   const int stem_partners = static_cast<int>(model.materials.size());
   if (matrix_) {
@@ -121,6 +125,18 @@ void DemContactStage::rebuild_contacts(const Model& model) {
       c.laws.partner_of_a = machine_->link_partner[p.link];
       c.laws.a = &matrix_->law(seg.stem[p.segment], c.laws.partner_of_a);
       if (!c.laws.a->law) continue;
+      // Candidate triangles near the segment, grown by the skin: until the next rebuild the
+      // segment and the link each move less than half the skin, so the list stays complete.
+      const Eigen::Isometry3d local_T_world = link_poses_[p.link].inverse();
+      const Vec3 half = state.orientation[p.segment] * Vec3(seg.half_length[p.segment], 0, 0);
+      const Vec3 e0 = local_T_world * (state.position[p.segment] - half);
+      const Vec3 e1 = local_T_world * (state.position[p.segment] + half);
+      const Vec3 r = Vec3::Constant(seg.radius[p.segment] + broadphase_->skin());
+      link_bvh_[p.link]->candidates(e0.cwiseMin(e1) - r, e0.cwiseMax(e1) + r, found);
+      if (found.empty()) continue;
+      c.triangles_begin = static_cast<int>(triangles_.size());
+      triangles_.insert(triangles_.end(), found.begin(), found.end());
+      c.triangles_end = static_cast<int>(triangles_.size());
       contacts_.push_back(c);
     }
   }
@@ -147,7 +163,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
   ContactPower power;
   timer.time(Stage::Machine, [&] { update_machine(model, state); });
   timer.time(Stage::Broadphase, [&] {
-    if (broadphase_->update(model, state, link_poses_)) rebuild_contacts(model);
+    if (broadphase_->update(model, state, link_poses_)) rebuild_contacts(model, state);
   });
   const double step = model.time_step > 0.0 ? model.time_step : 1e-6;
   timer.time(Stage::Narrowphase, [&] {
@@ -155,7 +171,6 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
 #pragma omp parallel if(count >= 256)
     {
       AxisQuadrature q;
-      std::vector<int> triangles;
 #pragma omp for schedule(dynamic, 64)
       for (long k = 0; k < count; ++k) {
         const CandidateContact& c = contacts_[k];
@@ -168,12 +183,8 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
           partner.mass = model.segments.mass[c.b];
         } else {
           const Eigen::Isometry3d& pose = link_poses_[c.link];
-          const Eigen::Isometry3d local_T_world = pose.inverse();
-          const Vec3 half = state.orientation[c.a] * Vec3(model.segments.half_length[c.a], 0, 0);
-          const Vec3 e0 = local_T_world * (state.position[c.a] - half);
-          const Vec3 e1 = local_T_world * (state.position[c.a] + half);
-          const Vec3 r = Vec3::Constant(model.segments.radius[c.a] * 1.01);
-          link_bvh_[c.link]->candidates(e0.cwiseMin(e1) - r, e0.cwiseMax(e1) + r, triangles);
+          const std::span<const int> triangles(triangles_.data() + c.triangles_begin,
+                                               triangles_.data() + c.triangles_end);
           mesh_quadrature(model, state, c.a, link_bvh_[c.link]->mesh(), pose, triangles, q);
           partner.reference = pose.translation();
           partner.velocity = link_velocity_[c.link];
