@@ -42,7 +42,9 @@ int main(int argc, char** argv) {
                  sim.link_loads().empty() ? 0.0 : sim.link_loads()[0].force.z());
     }
   }
-  StageFigures f = time_steps(scene.built.model, sim.state(), 2, 2, 20, nullptr);
+  StageFigures f = time_steps(scene.built.model, sim.state(), 1, 2, 20, nullptr);
+  print_stage_table(f);
+  f = time_steps(scene.built.model, sim.state(), 2, 2, 20, nullptr);
   print_stage_table(f);
   return 0;
 }

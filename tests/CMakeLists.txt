@@ -1,8 +1,10 @@
 # Each test folder registers its own gtest executables with gtest_discover_tests.
 include(GoogleTest)
+set(STEMSIM_SKIP_TEST_DIRS "" CACHE STRING "Test folders not to build (developer convenience)")
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  get_filename_component(name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT name IN_LIST STEMSIM_SKIP_TEST_DIRS)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -1,0 +1,170 @@
+// The command line as a user meets it (interface.md): exit codes, messages, outputs, and
+// bit-identical results for identical scenarios and seeds.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult run(const std::string& args) {
+  const std::string cmd = std::string(STEMSIM_BINARY) + " " + args + " 2>&1";
+  CommandResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("stemsim_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  fs::path dir_;
+};
+
+// A bed of short stems with distributed diameters falling onto each other (stem-stem contact
+// with the plastic law), no machine.
+const char* kFallingBed = R"(name: falling-bed
+materials:
+  wheat:
+    wall_density: 1500
+    youngs_modulus: 5.0e9
+    shear_modulus: 4.0e8
+    joint_damping: 0.05
+    contact:
+      wheat:
+        model: plastic
+        loading: {curve: {k_e: 9.0e6, f_y: 600, k_p: 2.0e4, d_touch: 1.25e-3, k_d: 5.0e9}}
+        plasticity: {elastic_limit: 6.0e-5, lambda_p: 0.6, unload_exponent: 2.0}
+        damping: {restitution: 0.5}
+    friction: {wheat: 0.23}
+stems:
+  - material: wheat
+    count: 12
+    length: {dist: uniform, min: 0.012, max: 0.018}
+    outer_diameter: {dist: normal, mean: 0.0035, sd: 0.0003, min: 0.0028, max: 0.0042}
+    wall_thickness: 0.0005
+    segments: 4
+    placement: {type: fill, region: {box: [[0, 0, 0], [0.03, 0.03, 0.025]]}, orientation: random}
+    initial_velocity: [0, 0, -0.5]
+simulation:
+  duration: 0.004
+  time_step: auto
+  mass_scaling: 10
+  seed: 7
+output:
+  every: 0.001
+  vtk: false
+)";
+
+TEST_F(Cli, VersionPrintsTheVersion) {
+  const CommandResult r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("stemsim 0."), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, SameScenarioAndSeedGiveBitIdenticalStemsCsv) {
+  const fs::path sc = write("bed.yaml", kFallingBed);
+  const fs::path a = dir_ / "a", b = dir_ / "b", c = dir_ / "c", t2 = dir_ / "t2";
+  ASSERT_EQ(run(sc.string() + " --quiet --out " + a.string()).exit_code, 2);  // no subcommand
+  ASSERT_EQ(run("run " + sc.string() + " --quiet --threads 1 --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(run("run " + sc.string() + " --quiet --threads 1 --out " + b.string()).exit_code, 0);
+  ASSERT_EQ(run("run " + sc.string() + " --quiet --threads 2 --out " + t2.string()).exit_code, 0);
+  ASSERT_EQ(run("run " + sc.string() + " --quiet --threads 1 --set simulation.seed=8 --out " +
+                c.string())
+                .exit_code,
+            0);
+  const std::string first = read_file(a / "stems.csv");
+  ASSERT_GT(first.size(), 100u);
+  EXPECT_EQ(first, read_file(b / "stems.csv"));
+  EXPECT_EQ(first, read_file(t2 / "stems.csv"));  // and across thread counts
+  EXPECT_NE(first, read_file(c / "stems.csv"));   // another seed draws other stems
+}
+
+TEST_F(Cli, RunWritesSummaryWithEnergyBalanceAndStageTimes) {
+  const fs::path sc = write("bed.yaml", kFallingBed);
+  const fs::path out = dir_ / "out";
+  const CommandResult r = run("run " + sc.string() + " --quiet --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_EQ(summary["scenario"], "falling-bed");
+  EXPECT_GT(summary["steps"].get<double>(), 0);
+  EXPECT_LE(summary["time_step"].get<double>(), summary["time_step_limit"].get<double>());
+  // The stems collided: energy went into damping, and the balance closes.
+  EXPECT_GT(summary["energy"]["dissipated"]["damping"].get<double>(), 0.0);
+  EXPECT_LT(summary["energy"]["balance_error"].get<double>(), 1e-2);
+  for (const char* stage : {"broadphase", "narrowphase", "joints", "integrate", "output"}) {
+    EXPECT_TRUE(summary["stage_time"].contains(stage)) << stage;
+  }
+  EXPECT_TRUE(fs::exists(out / "stems.csv"));
+}
+
+TEST_F(Cli, MalformedYamlNamesFileAndLineWithExitCode2) {
+  const fs::path sc = write("broken.yaml", "name: x\nstems: [\n  {material: a\n");
+  const CommandResult r = run("check " + sc.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("broken.yaml:"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, UnknownKeyNamesFileLineAndKey) {
+  std::string text = kFallingBed;
+  text.replace(text.find("  seed: 7"), 9, "  seeed: 7");
+  const fs::path sc = write("typo.yaml", text);
+  const CommandResult r = run("run " + sc.string() + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("typo.yaml:28"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("simulation.seeed"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json"));  // nothing written on bad input
+}
+
+TEST_F(Cli, TimeStepAboveStableLimitIsRefusedWithTheLimit) {
+  const fs::path sc = write("bed.yaml", kFallingBed);
+  const CommandResult r = run("check " + sc.string() + " --set simulation.time_step=1e-3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("simulation.time_step"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stable limit"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, RegressFailsWhenAnExpectationFails) {
+  std::string text = kFallingBed;
+  text += "expect:\n  - {metric: steps, value: 1, rel_tol: 0.01}\n";
+  const fs::path sc = write("expect.yaml", text);
+  const CommandResult r = run("regress " + sc.string() + " --out " + (dir_ / "r").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("FAIL falling-bed: steps"), std::string::npos) << r.output;
+}
+
+}  // namespace

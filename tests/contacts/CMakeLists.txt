@@ -1,0 +1,23 @@
+# Contact and machine tests of issue 3 (broadphase, mesh contacts, load cells, rigs, CLI errors,
+# determinism). Some tests run the built `stemsim` binary.
+add_executable(contact_sim_tests
+  test_support.cpp
+  broadphase_pairs_test.cpp
+  mesh_resolution_test.cpp
+  mesh_feature_test.cpp
+  newton_third_law_test.cpp
+  three_point_bend_test.cpp
+  motion_profile_run_test.cpp
+  bad_urdf_cli_test.cpp
+  thread_determinism_test.cpp)
+target_link_libraries(contact_sim_tests PRIVATE stemsim_app GTest::gtest_main)
+target_compile_definitions(contact_sim_tests PRIVATE
+  STEMSIM_BINARY="$<TARGET_FILE:stemsim>"
+  STEMSIM_SOURCE_DIR="${STEMSIM_SOURCE_DIR}"
+  CONTACT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+if(STEMSIM_SANITIZE)
+  # Shorter runs under the sanitizers (about 10x slower).
+  target_compile_definitions(contact_sim_tests PRIVATE CONTACT_TESTS_SANITIZED=1)
+endif()
+add_dependencies(contact_sim_tests stemsim)
+gtest_discover_tests(contact_sim_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,186 @@
+// Issue 3: the broadphase pair set contains every pair a brute-force AABB test finds on a
+// random bed of stems (no pair missing), also after the stems move, both within the Verlet
+// skin (no rebuild) and beyond it (rebuild).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <utility>
+
+#include "sim/broadphase.hpp"
+#include "sim/model_builder.hpp"
+
+namespace stemsim {
+namespace {
+
+constexpr double kDiameter = 3.5e-3;  // m
+constexpr int kStems = 420;
+constexpr int kSegmentsPerStem = 6;
+
+/// A random bed: kStems short wheat stems placed without overlap, randomly oriented, in a box.
+BuiltScenario random_bed() {
+  Scenario sc;
+  sc.name = "broadphase-bed";
+  sc.file = "broadphase-bed.yaml";
+  MaterialSpec wheat;
+  wheat.name = "wheat";
+  wheat.wall_density = 1500;
+  wheat.youngs_modulus = 5e9;
+  wheat.shear_modulus = 4e8;
+  sc.materials["wheat"] = wheat;
+  StemGroupSpec g;
+  g.material = "wheat";
+  g.count = kStems;
+  g.segments = kSegmentsPerStem;
+  g.length = Distribution::constant(0.03);
+  g.outer_diameter = Distribution::constant(kDiameter);
+  g.wall_thickness = Distribution::constant(0.5e-3);
+  g.placement.type = PlacementSpec::Type::Fill;
+  g.placement.region.lo = Vec3(0, 0, 0);
+  g.placement.region.hi = Vec3(0.08, 0.08, 0.08);
+  g.placement.random_orientation = true;
+  sc.stems.push_back(g);
+  sc.simulation.duration = 0.01;
+  sc.output.vtk = false;
+  return build_scenario(sc);
+}
+
+using PairSet = std::set<std::pair<int, int>>;
+
+/// Capsule AABB of a segment: its axis end points grown by the radius (no skin).
+std::pair<Vec3, Vec3> capsule_aabb(const Model& m, const State& s, int i) {
+  const Vec3 half = s.orientation[i] * Vec3(m.segments.half_length[i], 0, 0);
+  const Vec3 e0 = s.position[i] - half, e1 = s.position[i] + half;
+  const Vec3 r = Vec3::Constant(m.segments.radius[i]);
+  return {e0.cwiseMin(e1) - r, e0.cwiseMax(e1) + r};
+}
+
+/// All pairs of segments whose capsule AABBs overlap, neighbours of one stem excluded.
+PairSet brute_force_pairs(const Model& m, const State& s) {
+  const int n = static_cast<int>(m.segments.size());
+  std::vector<std::pair<Vec3, Vec3>> box(n);
+  for (int i = 0; i < n; ++i) box[i] = capsule_aabb(m, s, i);
+  PairSet out;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      if (m.segments.stem[i] == m.segments.stem[j] &&
+          std::abs(m.segments.index_in_stem[i] - m.segments.index_in_stem[j]) <= 1) {
+        continue;
+      }
+      if ((box[i].first.array() <= box[j].second.array()).all() &&
+          (box[j].first.array() <= box[i].second.array()).all()) {
+        out.insert({i, j});
+      }
+    }
+  }
+  return out;
+}
+
+PairSet listed_pairs(const Broadphase& bp) {
+  PairSet out;
+  for (const SegmentPair& p : bp.segment_pairs()) out.insert({p.a, p.b});
+  return out;
+}
+
+/// Pairs of `expected` missing from `listed`.
+int missing(const PairSet& expected, const PairSet& listed) {
+  int count = 0;
+  for (const auto& p : expected) count += listed.count(p) == 0;
+  return count;
+}
+
+Quat random_rotation(std::mt19937_64& rng, double max_angle) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Vec3 axis = Vec3(n(rng), n(rng), n(rng)).normalized();
+  return Quat(Eigen::AngleAxisd(max_angle * u(rng), axis));
+}
+
+Vec3 random_in_ball(std::mt19937_64& rng, double radius) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Vec3 v;
+  do v = Vec3(u(rng), u(rng), u(rng)); while (v.squaredNorm() > 1.0);
+  return radius * v;
+}
+
+class BroadphasePairs : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    built_ = random_bed();
+    ASSERT_GE(built_.model->segments.size(), 2000u);
+    skin_ = 0.5 * 0.5 * kDiameter;  // m, as the contact stage uses: half the smallest radius
+  }
+  BuiltScenario built_;
+  double skin_ = 0.0;
+};
+
+TEST_F(BroadphasePairs, ContainsEveryBruteForceAabbPairOnARandomBed) {
+  const Model& m = *built_.model;
+  Broadphase bp(m, {}, skin_);
+  ASSERT_TRUE(bp.update(m, built_.state, {}));
+  const PairSet expected = brute_force_pairs(m, built_.state);
+  const PairSet listed = listed_pairs(bp);
+  EXPECT_GT(expected.size(), 500u) << "the bed must be dense enough to test anything";
+  EXPECT_EQ(missing(expected, listed), 0) << "of " << expected.size() << " pairs";
+  // Listed pairs are sorted, unique, a < b, and never neighbours of one stem.
+  const auto& pairs = bp.segment_pairs();
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    ASSERT_LT(pairs[k].a, pairs[k].b);
+    if (k > 0) {
+      ASSERT_TRUE(pairs[k - 1].a < pairs[k].a ||
+                  (pairs[k - 1].a == pairs[k].a && pairs[k - 1].b < pairs[k].b));
+    }
+    const bool neighbours = m.segments.stem[pairs[k].a] == m.segments.stem[pairs[k].b] &&
+                            std::abs(m.segments.index_in_stem[pairs[k].a] -
+                                     m.segments.index_in_stem[pairs[k].b]) <= 1;
+    ASSERT_FALSE(neighbours) << pairs[k].a << "-" << pairs[k].b;
+  }
+  EXPECT_TRUE(bp.link_pairs().empty());
+}
+
+TEST_F(BroadphasePairs, MovesWithinTheSkinKeepEveryPairWithoutRebuilding) {
+  const Model& m = *built_.model;
+  State s = built_.state;
+  Broadphase bp(m, {}, skin_);
+  ASSERT_TRUE(bp.update(m, s, {}));
+  const PairSet before = brute_force_pairs(m, s);
+  std::mt19937_64 rng(7);
+  int new_pairs = 0;
+  for (int round = 0; round < 3; ++round) {
+    // Every axis end moves less than skin / 2 from where it was at the rebuild: translation
+    // below 0.2 skin plus rotation about the centre below 0.25 skin at the ends.
+    State moved = s;
+    for (std::size_t i = 0; i < m.segments.size(); ++i) {
+      moved.position[i] += random_in_ball(rng, 0.2 * skin_);
+      const double angle = 0.25 * skin_ / m.segments.half_length[i];
+      moved.orientation[i] = (random_rotation(rng, angle) * moved.orientation[i]).normalized();
+    }
+    EXPECT_FALSE(bp.update(m, moved, {})) << "round " << round << ": no rebuild expected";
+    const PairSet expected = brute_force_pairs(m, moved);
+    for (const auto& p : expected) new_pairs += before.count(p) == 0;
+    EXPECT_EQ(missing(expected, listed_pairs(bp)), 0) << "round " << round;
+  }
+  EXPECT_GT(new_pairs, 0) << "the moves must create AABB overlaps that were not there";
+  EXPECT_EQ(bp.rebuilds(), 1);
+}
+
+TEST_F(BroadphasePairs, LargeMovesRebuildAndKeepEveryPair) {
+  const Model& m = *built_.model;
+  State s = built_.state;
+  Broadphase bp(m, {}, skin_);
+  ASSERT_TRUE(bp.update(m, s, {}));
+  std::mt19937_64 rng(11);
+  for (int round = 0; round < 3; ++round) {
+    for (std::size_t i = 0; i < m.segments.size(); ++i) {
+      s.position[i] += random_in_ball(rng, 4e-3);
+      s.orientation[i] = (random_rotation(rng, 1.0) * s.orientation[i]).normalized();
+    }
+    EXPECT_TRUE(bp.update(m, s, {})) << "round " << round << ": a rebuild is expected";
+    const PairSet expected = brute_force_pairs(m, s);
+    EXPECT_EQ(missing(expected, listed_pairs(bp)), 0)
+        << "round " << round << ", " << expected.size() << " pairs";
+  }
+}
+
+}  // namespace
+}  // namespace stemsim

@@ -1,0 +1,33 @@
+#pragma once
+// A flat plate (OBJ grid in the plane z = 0, normal +z) on a held prismatic joint, so it is a
+// load cell, with one single-segment wheat stem posed on it: the static contact force at t = 0
+// for a given contact law and plate resolution (physics.md §2 "Contact geometry").
+#include <string>
+
+#include "core/vec.hpp"
+
+namespace stemsim::test {
+
+constexpr double kStemDiameter = 3.5e-3;  // m
+constexpr double kStemLength = 0.01;      // m, one segment
+constexpr double kPlateSize = 0.1;        // m, square
+
+/// Contact blocks (interface.md) used by the plate tests.
+inline const std::string kLinearLaw = "{model: linear, k: 2.0e5}";  // N/m
+constexpr double kLinearK = 2.0e5;                                    // N/m
+/// Plastic law with a straight virgin table: f = kPlasticKe d (N/m), elastic below 1 mm.
+inline const std::string kPlasticLaw =
+    "{model: plastic, loading: {table: {deformation: [0, 1.0e-3], force_per_length: [0, 9000]}}}";
+constexpr double kPlasticKe = 9.0e6;  // N/m^2
+
+struct PlateContact {
+  Vec3 on_plate = Vec3::Zero();  // N, load cell of the plate (force the stem exerts on it)
+  Vec3 on_stem = Vec3::Zero();   // N, state.force of the stem segment
+};
+
+/// Stem axis centre `centre` (m, world = plate frame), unit `direction`; the plate is an
+/// nx x ny grid of 2 nx ny triangles centred at the origin.
+PlateContact plate_contact(const std::string& law, int nx, int ny, const Vec3& centre,
+                           const Vec3& direction);
+
+}  // namespace stemsim::test

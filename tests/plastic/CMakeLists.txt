@@ -1,0 +1,17 @@
+# System tests of the data-based plastic contact law with damage (issue 4, physics.md §2):
+# plate press cycles, energy, residual deformation, stem crossings, damage, bad input, outputs.
+if(TARGET stemsim_app AND TARGET stemsim)
+  add_executable(plastic_sim_tests
+    plate_cycle_test.cpp
+    residual_contact_test.cpp
+    stem_crossing_test.cpp
+    damage_test.cpp
+    bad_parameters_test.cpp
+    plastic_outputs_test.cpp)
+  target_link_libraries(plastic_sim_tests PRIVATE stemsim_app GTest::gtest_main)
+  target_compile_definitions(plastic_sim_tests PRIVATE
+    STEMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STEMSIM_BINARY="$<TARGET_FILE:stemsim>")
+  add_dependencies(plastic_sim_tests stemsim)
+  gtest_discover_tests(plastic_sim_tests DISCOVERY_TIMEOUT 60)
+endif()
