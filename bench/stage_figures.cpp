@@ -1,6 +1,8 @@
 #include "stage_figures.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -17,10 +19,18 @@ StageFigures time_steps(std::shared_ptr<const Model> model, const State& start, 
   f.segments = static_cast<long>(model->segments.size());
   Simulation sim(model, start);
   for (long i = 0; i < warmup; ++i) sim.step();
+  double r_min = 1e300;
+  for (double r : model->segments.radius) r_min = std::min(r_min, r);
+  RebuildCounter rebuilds(*model, 0.5 * r_min);  // skin as in DemContactStage
+  rebuilds.check(sim.state());
   const StageTimer before = sim.timer();
-  const auto t0 = std::chrono::steady_clock::now();
-  for (long i = 0; i < steps; ++i) sim.step();
-  f.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (long i = 0; i < steps; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.step();
+    f.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rebuilds.check(sim.state());  // untimed
+  }
+  f.rebuilds = rebuilds.count() - 1;
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) {
     const auto stage = static_cast<Stage>(s);
     f.stage_seconds[s] = sim.timer().seconds(stage) - before.seconds(stage);
@@ -29,9 +39,38 @@ StageFigures time_steps(std::shared_ptr<const Model> model, const State& start, 
   return f;
 }
 
+bool RebuildCounter::check(const State& state) {
+  const auto& seg = model_.segments;
+  const double limit2 = 0.25 * skin_ * skin_;
+  bool moved = end0_.empty();
+  if (!moved) {
+    for (std::size_t i = 0; i < seg.size() && !moved; ++i) {
+      const Vec3 half = state.orientation[i] * Vec3(seg.half_length[i], 0, 0);
+      moved = (state.position[i] - half - end0_[i]).squaredNorm() > limit2 ||
+              (state.position[i] + half - end1_[i]).squaredNorm() > limit2;
+    }
+    // Prismatic machine joints: a link moves by the change of its joint position (the bench
+    // box has only translations; a revolute joint would need the link's extent too).
+    for (std::size_t j = 0; j < joint_q_.size() && !moved; ++j) {
+      moved = std::abs(state.machine_position[j] - joint_q_[j]) > 0.5 * skin_;
+    }
+  }
+  if (!moved) return false;
+  end0_.resize(seg.size());
+  end1_.resize(seg.size());
+  for (std::size_t i = 0; i < seg.size(); ++i) {
+    const Vec3 half = state.orientation[i] * Vec3(seg.half_length[i], 0, 0);
+    end0_[i] = state.position[i] - half;
+    end1_[i] = state.position[i] + half;
+  }
+  joint_q_ = state.machine_position;
+  ++count_;
+  return true;
+}
+
 void print_stage_table(const StageFigures& f) {
-  fmt::print("  threads {}: {} steps of {} segments in {:.3f} s\n", f.threads, f.steps, f.segments,
-             f.wall_seconds);
+  fmt::print("  threads {}: {} steps of {} segments in {:.3f} s, {} pair-list rebuilds\n",
+             f.threads, f.steps, f.segments, f.wall_seconds, f.rebuilds);
   fmt::print("    {:<12} {:>10} {:>8} {:>16}\n", "stage", "ms/step", "share", "segment-steps/s");
   double staged = 0.0;
   for (Stage s : kStepStages) {

@@ -3,6 +3,7 @@
 // thread count, as segment-steps per second.
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "sim/model.hpp"
 #include "sim/stage_timer.hpp"
@@ -21,6 +22,7 @@ struct StageFigures {
   long segments = 0;
   double wall_seconds = 0.0;  // s, the whole loop of steps
   std::array<double, static_cast<int>(Stage::Count)> stage_seconds{};  // s per stage, summed
+  long rebuilds = 0;  // steps whose broadphase rebuilt the pair list (criterion mirrored)
 
   double segment_steps_per_second() const {
     return wall_seconds > 0.0 ? static_cast<double>(segments) * steps / wall_seconds : 0.0;
@@ -35,6 +37,23 @@ struct StageFigures {
 /// steps, then `steps` timed ones. `end` (if not null) receives the final state.
 StageFigures time_steps(std::shared_ptr<const Model> model, const State& start, int threads,
                         long warmup, long steps, State* end);
+
+/// Mirrors Broadphase::moved_beyond_skin (sim/broadphase.cpp) from outside: counts the steps
+/// after which a segment end or a machine link moved more than skin / 2 since the last rebuild.
+class RebuildCounter {
+ public:
+  RebuildCounter(const Model& model, double skin) : model_(model), skin_(skin) {}
+  /// Call after every step; returns true when the next broadphase update rebuilds.
+  bool check(const State& state);
+  long count() const { return count_; }
+
+ private:
+  const Model& model_;
+  double skin_;  // m
+  std::vector<Vec3> end0_, end1_;  // m, segment ends at the last rebuild
+  std::vector<double> joint_q_;    // m or rad, machine joints at the last rebuild
+  long count_ = 0;
+};
 
 /// One table row per stage, and the whole step.
 void print_stage_table(const StageFigures& f);

@@ -1,50 +1,175 @@
-// stemsim_bench: see bench/README.md.
+// stemsim_bench (bench/README.md): a bed of 20,000 wheat-stem segments, settled in the bench
+// box and pressed by its top plate. Prints segment-steps per second of the whole step and of
+// each stage for 1 and 2 threads, our narrowphase per pair (plastic and linear law) against
+// Bullet's own on the same pairs, and ends with one line per thread count:
+//   segment-steps/s=<number> threads=<n> segments=<n>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <omp.h>
+#include <string>
 
 #include "bench_scene.hpp"
+#include "bullet_narrowphase.hpp"
+#include "own_narrowphase.hpp"
+#include "scenario/scenario_reader.hpp"
 #include "sim/simulation.hpp"
 #include "stage_figures.hpp"
 
 using namespace stemsim;
 using namespace stemsim::bench;
 
-int main(int argc, char** argv) {
-  const std::string yaml = STEMSIM_BENCH_YAML;
-  const int stems = argc > 1 ? std::atoi(argv[1]) : 0;
-  const long settle = argc > 2 ? std::atol(argv[2]) : 1000;
-  auto t0 = std::chrono::steady_clock::now();
-  BenchScene scene = load_bench_scene(yaml, LawChoice::Plastic, stems);
-  auto t1 = std::chrono::steady_clock::now();
-  const Model& m = *scene.built.model;
-  fmt::print("built {} segments in {:.2f} s, dt {:.3g} s (limit {:.3g})\n", m.segments.size(),
-             std::chrono::duration<double>(t1 - t0).count(), m.time_step, m.time_step_limit);
-  fmt::print("mass {:.3g} inertia {} {} {} hl {:.3g} Ek0 {:.3g}\n", m.segments.mass[0], m.segments.inertia_body[0].x(), m.segments.inertia_body[0].y(), m.segments.inertia_body[0].z(), m.segments.half_length[0], scene.built.state.energy.kinetic);
-  omp_set_num_threads(2);
-  Simulation sim(scene.built.model, scene.built.state);
-  for (long i = 0; i < settle; ++i) {
-    sim.step();
-    if (i % 100 == 99) {
-      const State& s = sim.state();
-      double zmax = -1, zmean = 0;
-      for (const auto& p : s.position) { zmax = std::max(zmax, p.z()); zmean += p.z(); }
-      zmean /= s.position.size();
-      double vmax = 0, wmax = 0;
-      for (const auto& v : s.velocity) vmax = std::max(vmax, v.norm());
-      for (const auto& w : s.angular_velocity) wmax = std::max(wmax, w.norm());
-      fmt::print("vmax {:.3g} wmax {:.3g} q [{}]\n", vmax, wmax, fmt::join(s.machine_position, " "));
-      fmt::print("step {} t {:.4f} plate {:.4f} zmax {:.4f} zmean {:.4f} Ek {:.3g} load {:.3g}\n",
-                 i + 1, s.time, s.machine_position.empty() ? 0.0 : s.machine_position.back(), zmax,
-                 zmean, s.energy.kinetic,
-                 sim.link_loads().empty() ? 0.0 : sim.link_loads()[0].force.z());
+namespace {
+
+struct Options {
+  int stems = 0;         // 0 = as in bench-box.yaml (2000)
+  long settle = 240;     // steps before timing (gravity + plate)
+  long steps = 40;       // timed steps per thread count
+  int repeats = 3;       // passes of the frozen-configuration narrowphase timings
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    const char* v = argv[i + 1];
+    if (key == "--stems") o.stems = std::atoi(v);
+    else if (key == "--settle") o.settle = std::atol(v);
+    else if (key == "--steps") o.steps = std::atol(v);
+    else if (key == "--repeats") o.repeats = std::atoi(v);
+    else {
+      fmt::print(stderr, "usage: stemsim_bench [--stems N] [--settle N] [--steps N] [--repeats N]\n");
+      std::exit(2);
     }
   }
-  StageFigures f = time_steps(scene.built.model, sim.state(), 1, 2, 20, nullptr);
-  print_stage_table(f);
-  f = time_steps(scene.built.model, sim.state(), 2, 2, 20, nullptr);
-  print_stage_table(f);
+  return o;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void print_bed(const char* label, const Simulation& sim) {
+  const State& s = sim.state();
+  double z_top = 0.0, z_mean = 0.0, v_max = 0.0;
+  for (std::size_t i = 0; i < s.position.size(); ++i) {
+    z_top = std::max(z_top, s.position[i].z());
+    z_mean += s.position[i].z();
+    v_max = std::max(v_max, s.velocity[i].norm());
+  }
+  z_mean /= std::max<std::size_t>(1, s.position.size());
+  const double plate_force = sim.link_loads().empty() ? 0.0 : sim.link_loads()[0].force.z();
+  fmt::print("{}: t {:.4f} s, plate at {:.4f} m, bed top {:.4f} m, mean z {:.4f} m, "
+             "v_max {:.3g} m/s, plate force {:.4g} N\n",
+             label, s.time, 0.3 + s.machine_position[0], z_top, z_mean, v_max, plate_force);
+}
+
+void print_own(const char* law, const OwnNarrowphaseTiming& t) {
+  fmt::print("  ours, {} law: stem pairs {:.1f} ns/pair ({:.1f} geometry + {:.1f} law), "
+             "{:.1f} ns/active contact ({} of {} active)\n",
+             law, t.stem.total_ns, t.stem.geometry_ns, t.stem.total_ns - t.stem.geometry_ns,
+             t.stem.total_ns_per_active(), t.stem.active, t.stem.pairs);
+  fmt::print("  ours, {} law: mesh pairs {:.1f} ns/pair ({:.1f} geometry + {:.1f} law), "
+             "{:.1f} ns/active contact ({} of {} active)\n",
+             law, t.mesh.total_ns, t.mesh.geometry_ns, t.mesh.total_ns - t.mesh.geometry_ns,
+             t.mesh.total_ns_per_active(), t.mesh.active, t.mesh.pairs);
+}
+
+void print_bullet(const char* kind, const BulletKindTiming& b, double ours_ns) {
+  fmt::print("  bullet, {} pairs: {} pairs, {:.1f} ns/pair steady ({:.1f} first call), "
+             "{} touching manifolds, {} points; updateAabbs {:.2f} ms, pair pass {:.2f} ms; "
+             "ours is {:.1f}x cheaper\n",
+             kind, b.pairs, b.ns_per_pair(), b.first_ns_per_pair(), b.touching, b.contact_points,
+             1e3 * b.update_aabbs_s, 1e3 * b.pair_pass_s,
+             ours_ns > 0.0 ? b.ns_per_pair() / ours_ns : 0.0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options opt = parse(argc, argv);
+  const auto start = std::chrono::steady_clock::now();
+  const std::string yaml = STEMSIM_BENCH_YAML;
+
+  // 1. The bed: random fill in the box (plastic laws as shipped).
+  BenchScene scene = load_bench_scene(yaml, LawChoice::Plastic, opt.stems);
+  const std::shared_ptr<const Model> model = scene.built.model;
+  const long segments = static_cast<long>(model->segments.size());
+  fmt::print("bed: {} stems, {} segments, built in {:.2f} s; time step {:.4g} s "
+             "(stable limit {:.4g} s), mass scaling {:g}\n",
+             model->stems.size(), segments, seconds_since(start), model->time_step,
+             model->time_step_limit, model->mass_scaling);
+
+  // 2. Settle under gravity while the plate comes down (2 threads, untimed).
+  const auto settle_start = std::chrono::steady_clock::now();
+  omp_set_num_threads(2);
+  State pressed_start;
+  {
+    Simulation sim(model, scene.built.state);
+    for (long i = 0; i < opt.settle; ++i) sim.step();
+    print_bed("settled", sim);
+    pressed_start = sim.state();
+  }
+  fmt::print("settling: {} steps in {:.1f} s\n", opt.settle, seconds_since(settle_start));
+
+  // 3. Whole step and stages, 1 and 2 threads, from the same state.
+  fmt::print("whole step and stages (wall time; sim.timer() stages):\n");
+  State pressed_end;
+  const StageFigures one = time_steps(model, pressed_start, 1, 2, opt.steps, nullptr);
+  print_stage_table(one);
+  const StageFigures two = time_steps(model, pressed_start, 2, 2, opt.steps, &pressed_end);
+  print_stage_table(two);
+
+  // 4. Narrowphase per pair on the frozen pressed configuration, one thread: ours (plastic and
+  //    linear law) and Bullet's on exactly the same candidate pairs.
+  omp_set_num_threads(1);
+  const CandidatePairs pairs = candidate_pairs(*model, pressed_end);
+  fmt::print("frozen configuration at t {:.4f} s: {} stem pairs, {} mesh pairs "
+             "({:.2f} candidate pairs per segment), broadphase rebuild {:.1f} ms\n",
+             pressed_end.time, pairs.stem_pairs.size(), pairs.link_pairs.size(),
+             double(pairs.stem_pairs.size() + pairs.link_pairs.size()) / segments,
+             1e3 * pairs.seconds);
+  const OwnNarrowphaseTiming plastic =
+      time_own_narrowphase(*model, pressed_end, *model->contacts, pairs, opt.repeats);
+  Scenario linear_scenario = scene.scenario;
+  for (auto& [name, material] : linear_scenario.materials) {
+    for (auto& [partner, spec] : material.contact) {
+      spec.model = "linear";
+      spec.k = kLinearStiffness;
+      spec.has_damage = false;
+    }
+  }
+  const ContactMatrix linear_laws(linear_scenario, *model, {"steel"});
+  const OwnNarrowphaseTiming linear =
+      time_own_narrowphase(*model, pressed_end, linear_laws, pairs, opt.repeats);
+  print_own("plastic", plastic);
+  print_own("linear", linear);
+  const auto law_ratio = [](const PairKindTiming& p, const PairKindTiming& l) {
+    return l.total_ns_per_active() > 0.0 ? p.total_ns_per_active() / l.total_ns_per_active() : 0.0;
+  };
+  fmt::print("  plastic / linear per active contact (quadrature + law): stem pairs {:.2f}x, "
+             "mesh pairs {:.2f}x (goal <= 1.5x)\n",
+             law_ratio(plastic.stem, linear.stem), law_ratio(plastic.mesh, linear.mesh));
+  const BulletNarrowphaseTiming bullet =
+      time_bullet_narrowphase(*model, pressed_end, pairs, opt.repeats);
+  print_bullet("stem", bullet.stem, plastic.stem.total_ns);
+  print_bullet("mesh", bullet.mesh, plastic.mesh.total_ns);
+  const double bullet_all =
+      (bullet.stem.dispatch_s + bullet.mesh.dispatch_s) * 1e9 /
+      std::max<long>(1, bullet.stem.pairs + bullet.mesh.pairs);
+  fmt::print("  all pairs: ours {:.1f} ns/pair, bullet {:.1f} ns/pair: ours {:.1f}x cheaper "
+             "(goal >= 5x)\n",
+             plastic.all_ns_per_pair(), bullet_all, bullet_all / plastic.all_ns_per_pair());
+  const double in_sim = two.stage_seconds[static_cast<int>(Stage::Narrowphase)] * 1e9 /
+                        (double(two.steps) * double(pairs.stem_pairs.size() + pairs.link_pairs.size()));
+  fmt::print("  in the run (2 threads, narrowphase stage incl. gather / pairs at the end): "
+             "{:.1f} ns/pair\n", in_sim);
+
+  fmt::print("total {:.1f} s\n", seconds_since(start));
+  for (const StageFigures* f : {&one, &two}) {
+    fmt::print("segment-steps/s={:.0f} threads={} segments={}\n", f->segment_steps_per_second(),
+               f->threads, f->segments);
+  }
   return 0;
 }

@@ -90,7 +90,18 @@ void Simulation::step() {
     }
     update_joint_buckling(m, joint_results_, state_);
   });
-  if (!std::isfinite(state_.energy.kinetic)) check_finite();
+  const EnergyLedger& e = state_.energy;
+  if (!std::isfinite(e.kinetic)) check_finite();
+  // Energy blow-up: far more kinetic energy than was ever put in (physics.md §5 balance).
+  const double supplied = std::abs(e.external_work) + std::abs(e.initial_total) + e.elastic();
+  if (e.kinetic > 100.0 * supplied + 1e-9) {
+    throw SimulationUnstable(
+        state_.time, -1,
+        fmt::format("simulation became unstable at t = {:.6g} s: kinetic energy {:.4g} J exceeds "
+                    "100 times the energy supplied ({:.4g} J); time step {:.4g} s, stable limit "
+                    "{:.4g} s",
+                    state_.time, e.kinetic, supplied, model_->time_step, model_->time_step_limit));
+  }
 }
 
 void Simulation::check_finite() const {

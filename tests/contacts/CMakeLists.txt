@@ -2,6 +2,7 @@
 # determinism). Some tests run the built `stemsim` binary.
 add_executable(contact_sim_tests
   test_support.cpp
+  plate_rig.cpp
   broadphase_pairs_test.cpp
   mesh_resolution_test.cpp
   mesh_feature_test.cpp

@@ -107,3 +107,40 @@ TEST(BeamDynamics, TumblingStemConservesAngularMomentum) {
 
 }  // namespace
 }  // namespace stemsim
+
+namespace stemsim {
+namespace {
+
+TEST(Stability, TimeStepBeyondTheLimitIsDetectedAsUnstable) {
+  Scenario sc = test::single_stem(0.05, 10, 0.0);
+  sc.stems[0].supports.push_back({0.0, SupportSpec::Type::Clamped});
+  sc.stems[0].loads.push_back({1.0, Vec3(0, 0, -0.01)});
+  BuiltScenario built = build_scenario(sc);
+  built.model->time_step = 3.0 * built.model->time_step_limit;  // what the builder refuses
+  Simulation sim(built.model, std::move(built.state));
+  bool thrown = false;
+  try {
+    for (int k = 0; k < 100000; ++k) sim.step();
+  } catch (const SimulationUnstable& e) {
+    thrown = true;
+    EXPECT_GT(e.time(), 0.0);
+    EXPECT_NE(std::string(e.what()).find("unstable at t ="), std::string::npos);
+  }
+  EXPECT_TRUE(thrown);
+}
+
+TEST(Stability, AutoTimeStepIsStableAndBelowTheLimit) {
+  Scenario sc = test::single_stem(0.05, 10, 0.0);
+  sc.stems[0].supports.push_back({0.0, SupportSpec::Type::Clamped});
+  sc.stems[0].loads.push_back({1.0, Vec3(0, 0, -0.01)});
+  BuiltScenario built = build_scenario(sc);
+  EXPECT_LT(built.model->time_step, built.model->time_step_limit);
+  // Just below the estimated limit the scheme still holds: the estimate is not optimistic.
+  built.model->time_step = 0.95 * built.model->time_step_limit;
+  Simulation sim(built.model, std::move(built.state));
+  for (int k = 0; k < 20000; ++k) sim.step();
+  EXPECT_TRUE(std::isfinite(sim.state().energy.kinetic));
+}
+
+}  // namespace
+}  // namespace stemsim
