@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "sim/integrator.hpp"
@@ -52,6 +53,7 @@ TEST(BeamDynamics, CantileverFirstNaturalFrequency) {
   }
   ASSERT_GE(crossings.size(), 5u);
   const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  std::printf("cantilever first frequency / analytic = %.5f\n", (1.0 / period) / f1);
   EXPECT_NEAR((1.0 / period) / f1, 1.0, 0.03);
 }
 
@@ -89,6 +91,7 @@ TEST(BeamDynamics, FreeUndampedStemConservesEnergy) {
     sim.step();
     worst = std::max(worst, std::abs(total() - e0) / e0);
   }
+  std::printf("free stem, 1e5 steps: largest relative energy error %.3e\n", worst);
   EXPECT_LT(worst, 1e-3);
   EXPECT_GT(sim.state().energy.elastic(), 0.0);  // the stem really vibrated
 }
@@ -100,6 +103,8 @@ TEST(BeamDynamics, TumblingStemConservesAngularMomentum) {
   const Quat q0 = sim.state().orientation[0];
   for (int k = 0; k < 50000; ++k) sim.step();
   const Vec3 L1 = total_angular_momentum(sim);
+  std::printf("tumbling stem: relative angular momentum change %.3e\n",
+              (L1 - L0).norm() / L0.norm());
   EXPECT_LT((L1 - L0).norm(), 1e-9 * L0.norm());
   // And the stem did tumble: its first segment turned by more than half a radian.
   EXPECT_GT(q0.angularDistance(sim.state().orientation[0]), 0.5);

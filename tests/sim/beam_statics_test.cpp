@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "sim/model_builder.hpp"
@@ -45,6 +46,8 @@ TEST(BeamStatics, CantileverTipDeflectionMatchesFL3Over3EI) {
     const auto sim = settle(sc);
     const double deflection = -point_at(*sim, 1.0).z();
     const double analytic = F * L * L * L / (3.0 * test::wheat_EI());
+    std::printf("cantilever n=%d: tip deflection / (F L^3 / 3EI) = %.5f\n", segments,
+                deflection / analytic);
     EXPECT_NEAR(deflection / analytic, 1.0, 0.02) << "segments " << segments;
   }
 }
@@ -65,6 +68,7 @@ TEST(BeamStatics, AxialStiffnessIsEAOverL) {
   const double extension = point_at(*sim, load_fraction).x() - load_fraction * L;
   const double stiffness = F / extension;
   const double analytic = test::wheat_EA() / (load_fraction * L);
+  std::printf("axial stiffness / (EA/L) = %.5f\n", stiffness / analytic);
   EXPECT_NEAR(stiffness / analytic, 1.0, 0.01);
 }
 
@@ -94,6 +98,7 @@ TEST(BeamStatics, PinnedPinnedEulerBucklingLoad) {
   const double dP = midspan_deflection(P);
   ASSERT_GT(dP, d0);
   const double critical = P * dP / (dP - d0);
+  std::printf("buckling load / (pi^2 EI / L^2) = %.5f\n", critical / euler);
   EXPECT_NEAR(critical / euler, 1.0, 0.05);
 }
 
