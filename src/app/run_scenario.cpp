@@ -58,17 +58,23 @@ SensorSample sensor_sample(const Simulation& sim) {
 void write_force_plots(const fs::path& out, const Simulation& sim, const SensorLog& log) {
   for (std::size_t k = 0; k < log.link_names().size(); ++k) {
     const Vec3 axis = link_axis_world(sim, k).normalized();
+    // Signs so that the main stroke is a positive displacement and a force resisting it is
+    // positive: a press closing along -z plots as compression > 0, force > 0.
+    double stroke = 0.0;
+    for (const SensorSample& s : log.samples()) {
+      if (std::abs(s.position[k]) > std::abs(stroke)) stroke = s.position[k];
+    }
+    const double sign = stroke < 0.0 ? -1.0 : 1.0;
     PlotSeries series;
     series.name = log.link_names()[k];
     for (const SensorSample& s : log.samples()) {
-      // Displacement and the force of the stems against the joint motion (compression > 0).
-      series.x.push_back(-1e3 * s.position[k]);
-      series.y.push_back(-s.force[k].dot(axis));
+      series.x.push_back(1e3 * sign * s.position[k]);
+      series.y.push_back(-sign * s.force[k].dot(axis));
     }
     PlotSpec spec;
-    spec.title = fmt::format("{}: force vs displacement", log.link_names()[k]);
-    spec.x_label = "displacement against the joint axis (mm)";
-    spec.y_label = "force of the stems on the link, against the axis (N)";
+    spec.title = fmt::format("{}: force of the stems vs displacement", log.link_names()[k]);
+    spec.x_label = "displacement along the stroke (mm)";
+    spec.y_label = "force against the stroke (N)";
     spec.series.push_back(std::move(series));
     write_svg(out / fmt::format("force_{}.svg", log.link_names()[k]), svg_line_plot(spec));
   }

@@ -1,5 +1,7 @@
 #include "machine/urdf_machine.hpp"
 
+#include <fmt/format.h>
+
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -99,7 +101,7 @@ MachineLink convert_link(const urdf::Link& link, const Context& ctx) {
         use_visual ? link.visual_array[i]->origin : link.collision_array[i]->origin;
     if (!geometry) continue;
     static const char* kind_names[] = {"sphere", "box", "cylinder", "mesh"};
-    std::string key = "link[" + link.name + "]." + element;
+    std::string key = fmt::format("link[{}].{}", link.name, element);
     if (count > 1) key += "[" + std::to_string(i) + "]";
     key += std::string(".geometry.") + kind_names[geometry->type];
     const int line = ctx.locator.geometry_line(link.name, element, static_cast<int>(i));

@@ -8,8 +8,9 @@ namespace stemsim {
 
 class UrdfXmlLocator {
  public:
-  /// Throws InputError(file_label, <line>, "", "well-formed XML", <parser's reason>) when the
-  /// text is not well-formed XML.
+  /// Throws InputError(file_label, <line>, <element>, "well-formed XML", <parser's reason>)
+  /// when the text is not well-formed XML; <element> is the element open where the parser
+  /// stopped, e.g. "link[base].collision" (empty if none).
   UrdfXmlLocator(const std::string& file_label, const std::string& xml);
   ~UrdfXmlLocator();
 

@@ -20,7 +20,7 @@ std::map<std::string, std::string> read_packages(const YamlValue& value,
     const std::filesystem::path p = resolve_path(folder, base_dir, false);
     std::error_code ec;
     if (!std::filesystem::is_directory(p, ec))
-      folder.fail("an existing folder", "'" + p.string() + "' (not found)");
+      folder.fail("an existing folder", fmt::format("'{}' (not found)", p.string()));
     out.emplace(name, p.string());
   }
   return out;

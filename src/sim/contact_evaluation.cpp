@@ -126,7 +126,7 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
 
   const Vec3 centre_a = state.position[a];
   const Vec3 v_a = state.velocity[a], w_a = state.angular_velocity[a];
-  auto velocity_a = [&](const Vec3& p) { return v_a + w_a.cross(p - centre_a); };
+  auto velocity_a = [&](const Vec3& p) -> Vec3 { return v_a + w_a.cross(p - centre_a); };
 
   // Elastic point forces, their centroid, and the work rate they absorb.
   Vec3 centroid_a = Vec3::Zero(), centroid_b = Vec3::Zero(), normal = Vec3::Zero();

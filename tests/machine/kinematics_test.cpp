@@ -1,4 +1,5 @@
 // Forward kinematics of MachineDescription against hand-computed poses and finite differences.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,7 +79,7 @@ TEST(LinkPoses, AxisIsInTheRotatedJointFrameAndFixedJointsIgnoreTheirPosition) {
 TEST(LinkVelocities, EqualFiniteDifferencesOfLinkPoses) {
   // A chain with rotated joint frames, two revolute and two prismatic joints.
   MachineDescription m;
-  for (int i = 0; i < 5; ++i) m.links.push_back(MachineLink{"l" + std::to_string(i), {}, {}});
+  for (int i = 0; i < 5; ++i) m.links.push_back(MachineLink{fmt::format("l{}", i), {}, {}});
   m.joints.push_back(joint("j0", JointType::Revolute, 0, 1,
                            pose(Vec3(0.1, 0.2, 0.3), rot(0.4, Vec3(1, 1, 0).normalized())),
                            Vec3(0, 1, 1)));
