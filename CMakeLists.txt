@@ -13,6 +13,11 @@ option(STEMSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(STEMSIM_WERROR "Treat warnings as errors" OFF)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports -Wrestrict inside libstdc++ for `"literal" + std::string` at -O2/-O3, a known
+# false positive (GCC bug 105651, fixed in GCC 13); every other warning stays on.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(STEMSIM_WERROR)
   add_compile_options(-Werror)
 endif()

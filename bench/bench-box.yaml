@@ -5,7 +5,7 @@ name: bench-box
 machine: ../machines/bench-box/bench-box.urdf
 motion:
   - joint: plate_slide
-    profile: {type: ramp, velocity: -0.5, start_time: 0.0}
+    profile: {type: ramp, velocity: -1.5, start_time: 0.0}
 materials:
   wheat:
     wall_density: 1500

@@ -5,10 +5,17 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <omp.h>
+#include <time.h>
 
 #include "sim/simulation.hpp"
 
 namespace stemsim::bench {
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 StageFigures time_steps(std::shared_ptr<const Model> model, const State& start, int threads,
                         long warmup, long steps, State* end) {
@@ -26,7 +33,9 @@ StageFigures time_steps(std::shared_ptr<const Model> model, const State& start, 
   const StageTimer before = sim.timer();
   for (long i = 0; i < steps; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = process_cpu_seconds();
     sim.step();
+    f.cpu_seconds += process_cpu_seconds() - c0;
     f.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rebuilds.check(sim.state());  // untimed
   }
@@ -69,8 +78,10 @@ bool RebuildCounter::check(const State& state) {
 }
 
 void print_stage_table(const StageFigures& f) {
-  fmt::print("  threads {}: {} steps of {} segments in {:.3f} s, {} pair-list rebuilds\n",
-             f.threads, f.steps, f.segments, f.wall_seconds, f.rebuilds);
+  fmt::print("  threads {}: {} steps of {} segments in {:.3f} s wall, {:.3f} s CPU "
+             "({:.2f} cores busy), {} pair-list rebuilds\n",
+             f.threads, f.steps, f.segments, f.wall_seconds, f.cpu_seconds,
+             f.cpu_seconds / f.wall_seconds, f.rebuilds);
   fmt::print("    {:<12} {:>10} {:>8} {:>16}\n", "stage", "ms/step", "share", "segment-steps/s");
   double staged = 0.0;
   for (Stage s : kStepStages) {
@@ -84,6 +95,15 @@ void print_stage_table(const StageFigures& f) {
              100.0 * other / f.wall_seconds);
   fmt::print("    {:<12} {:>10.3f} {:>7.1f}% {:>16.4g}\n", "whole step", 1e3 * f.wall_seconds / f.steps,
              100.0, f.segment_steps_per_second());
+  // A step without a pair-list rebuild costs about the whole step minus the broadphase share.
+  const double broad = f.stage_seconds[static_cast<int>(Stage::Broadphase)];
+  if (f.rebuilds > 0) {
+    fmt::print("    {:<12} {:>10.3f} ms per rebuild (broadphase time / rebuilds)\n", "rebuild",
+               1e3 * broad / f.rebuilds);
+  }
+  const double no_rebuild = (f.wall_seconds - broad) / f.steps;
+  fmt::print("    {:<12} {:>10.3f} {:>8} {:>16.4g}\n", "w/o rebuilds", 1e3 * no_rebuild, "",
+             f.segments / no_rebuild);
 }
 
 }  // namespace stemsim::bench

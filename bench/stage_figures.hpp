@@ -21,6 +21,7 @@ struct StageFigures {
   long steps = 0;
   long segments = 0;
   double wall_seconds = 0.0;  // s, the whole loop of steps
+  double cpu_seconds = 0.0;   // s, process CPU time over the same steps (all threads)
   std::array<double, static_cast<int>(Stage::Count)> stage_seconds{};  // s per stage, summed
   long rebuilds = 0;  // steps whose broadphase rebuilt the pair list (criterion mirrored)
 
@@ -32,6 +33,9 @@ struct StageFigures {
     return t > 0.0 ? static_cast<double>(segments) * steps / t : 0.0;
   }
 };
+
+/// CPU time of this process (s), all threads.
+double process_cpu_seconds();
 
 /// Steps a fresh Simulation from `start` with `threads` OpenMP threads: `warmup` untimed
 /// steps, then `steps` timed ones. `end` (if not null) receives the final state.

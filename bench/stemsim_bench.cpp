@@ -9,11 +9,13 @@
 #include <fmt/format.h>
 #include <omp.h>
 #include <string>
+#include <variant>
 
 #include "bench_scene.hpp"
 #include "bullet_narrowphase.hpp"
 #include "own_narrowphase.hpp"
 #include "scenario/scenario_reader.hpp"
+#include "sim/machine_model.hpp"
 #include "sim/simulation.hpp"
 #include "stage_figures.hpp"
 
@@ -24,8 +26,8 @@ namespace {
 
 struct Options {
   int stems = 0;         // 0 = as in bench-box.yaml (2000)
-  long settle = 240;     // steps before timing (gravity + plate)
-  long steps = 40;       // timed steps per thread count
+  long settle = 300;     // steps before timing (gravity + plate)
+  long steps = 15;       // timed steps per thread count
   int repeats = 3;       // passes of the frozen-configuration narrowphase timings
 };
 
@@ -52,6 +54,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 void print_bed(const char* label, const Simulation& sim) {
   const State& s = sim.state();
+  const int plate = sim.model().machine->description.find_link("plate");
   double z_top = 0.0, z_mean = 0.0, v_max = 0.0;
   for (std::size_t i = 0; i < s.position.size(); ++i) {
     z_top = std::max(z_top, s.position[i].z());
@@ -62,7 +65,7 @@ void print_bed(const char* label, const Simulation& sim) {
   const double plate_force = sim.link_loads().empty() ? 0.0 : sim.link_loads()[0].force.z();
   fmt::print("{}: t {:.4f} s, plate at {:.4f} m, bed top {:.4f} m, mean z {:.4f} m, "
              "v_max {:.3g} m/s, plate force {:.4g} N\n",
-             label, s.time, 0.3 + s.machine_position[0], z_top, z_mean, v_max, plate_force);
+             label, s.time, sim.link_poses()[plate].translation().z(), z_top, z_mean, v_max, plate_force);
 }
 
 void print_own(const char* law, const OwnNarrowphaseTiming& t) {
@@ -102,12 +105,26 @@ int main(int argc, char** argv) {
              model->time_step_limit, model->mass_scaling);
 
   // 2. Settle under gravity while the plate comes down (2 threads, untimed).
+  // On a shared machine two threads can be slower than one (a descheduled thread stalls
+  // every barrier): settle with whichever count the first steps show to be faster.
   const auto settle_start = std::chrono::steady_clock::now();
-  omp_set_num_threads(2);
   State pressed_start;
   {
     Simulation sim(model, scene.built.state);
-    for (long i = 0; i < opt.settle; ++i) sim.step();
+    const long probe = std::min<long>(10, opt.settle / 4);
+    double probe_seconds[3] = {0.0, 0.0, 0.0};
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (long i = 0; i < probe; ++i) sim.step();
+      probe_seconds[threads] = seconds_since(t0);
+    }
+    const int settle_threads = probe_seconds[2] < probe_seconds[1] ? 2 : 1;
+    omp_set_num_threads(settle_threads);
+    for (long i = 2 * probe; i < opt.settle; ++i) sim.step();
+    fmt::print("settling with {} thread(s) ({} steps: {:.0f} ms/step on 1 thread, {:.0f} on 2)\n",
+               settle_threads, probe, 1e3 * probe_seconds[1] / std::max<long>(1, probe),
+               1e3 * probe_seconds[2] / std::max<long>(1, probe));
     print_bed("settled", sim);
     pressed_start = sim.state();
   }
@@ -132,17 +149,14 @@ int main(int argc, char** argv) {
              1e3 * pairs.seconds);
   const OwnNarrowphaseTiming plastic =
       time_own_narrowphase(*model, pressed_end, *model->contacts, pairs, opt.repeats);
-  Scenario linear_scenario = scene.scenario;
-  for (auto& [name, material] : linear_scenario.materials) {
-    for (auto& [partner, spec] : material.contact) {
-      spec.model = "linear";
-      spec.k = kLinearStiffness;
-      spec.has_damage = false;
-    }
+  const auto linear_laws = linear_contact_matrix(scene.scenario, *model);
+  const PairLaw& probe_law = linear_laws->law(0, 0);
+  if (!probe_law.law || !std::holds_alternative<LinearLaw>(*probe_law.law)) {
+    fmt::print(stderr, "internal: the linear contact matrix holds no linear law\n");
+    return 1;
   }
-  const ContactMatrix linear_laws(linear_scenario, *model, {"steel"});
   const OwnNarrowphaseTiming linear =
-      time_own_narrowphase(*model, pressed_end, linear_laws, pairs, opt.repeats);
+      time_own_narrowphase(*model, pressed_end, *linear_laws, pairs, opt.repeats);
   print_own("plastic", plastic);
   print_own("linear", linear);
   const auto law_ratio = [](const PairKindTiming& p, const PairKindTiming& l) {
@@ -155,6 +169,11 @@ int main(int argc, char** argv) {
       time_bullet_narrowphase(*model, pressed_end, pairs, opt.repeats);
   print_bullet("stem", bullet.stem, plastic.stem.total_ns);
   print_bullet("mesh", bullet.mesh, plastic.mesh.total_ns);
+  // Bullet's narrowphase finds contact points only; our geometry part is the same job.
+  fmt::print("  geometry only (our quadrature vs Bullet's dispatch): stem pairs {:.1f}x, "
+             "mesh pairs {:.1f}x cheaper\n",
+             bullet.stem.ns_per_pair() / plastic.stem.geometry_ns,
+             bullet.mesh.ns_per_pair() / plastic.mesh.geometry_ns);
   const double bullet_all =
       (bullet.stem.dispatch_s + bullet.mesh.dispatch_s) * 1e9 /
       std::max<long>(1, bullet.stem.pairs + bullet.mesh.pairs);

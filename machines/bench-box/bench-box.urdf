@@ -60,11 +60,11 @@
     <parent link="floor"/><child link="wall_y_hi"/>
     <origin xyz="0 0.105 0.2" rpy="0 0 0"/>
   </joint>
-  <!-- At position 0 the plate's bottom face is at z = 0.3 m; negative positions press down. -->
+  <!-- At position 0 the plate's bottom face is at z = 0.2 m; negative positions press down. -->
   <joint name="plate_slide" type="prismatic">
     <parent link="floor"/><child link="plate"/>
-    <origin xyz="0 0 0.3" rpy="0 0 0"/>
+    <origin xyz="0 0 0.2" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.3" upper="0.1" effort="100000" velocity="10"/>
+    <limit lower="-0.2" upper="0.1" effort="100000" velocity="10"/>
   </joint>
 </robot>

@@ -19,6 +19,9 @@ materials:
     joint_damping: 0.05
     contact:
       steel: {model: linear, k: 2.0e6, damping: {restitution: 0.5}}   # N/m, seed Eq. (1)
+    # A straw on three convex edges is in unstable equilibrium along x (each contact normal
+    # tilts away as the straw shifts); friction holds it, as in a real rig.
+    friction: {steel: 0.3}
 stems:
   # 21 segments of 5 mm: the nose (x = 0) and the supports (x = -+0.04) are at segment centres.
   - material: wheat

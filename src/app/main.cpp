@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/fit_command.hpp"
 #include "core/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
   regress_cmd->add_option("--out", regress.out_dir, "Output folder (default: regress-out)");
   regress_cmd->add_option("--threads", regress.threads, "Threads")->check(CLI::NonNegativeNumber);
 
+  FitCommand fit;
+  auto* fit_cmd = add_fit_subcommand(app, fit);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -46,6 +50,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check);
     if (*regress_cmd) return regress_command(regress);
+    if (*fit_cmd) return fit_command(fit);
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;

@@ -55,6 +55,7 @@ bool clip_quadratic(double A, double B, double C, double& lo, double& hi) {
 void stem_pair_quadrature(const Model& model, const State& state, int a, int b,
                           AxisQuadrature& q) {
   q.count = 0;
+  q.deepest = 0.0;
   const Axis A = axis_of(model, state, a), B = axis_of(model, state, b);
   const double reach = model.segments.radius[a] + model.segments.radius[b];  // m
   const Vec3 r0 = A.start - B.start;
@@ -70,13 +71,21 @@ void stem_pair_quadrature(const Model& model, const State& state, int a, int b,
   } else if (t0 < 0.0 || t0 > B.length) {
     return;
   }
-  if (lo >= hi) return;
+  // A sliver (parallel segments whose feet only meet at a shared end, up to rounding) is no
+  // contact: its points would have ~0 weight but still write the full overlap into the history.
+  if (hi - lo <= 1e-9 * A.length) return;
   // Distance to b's line: |r_perp + s w_perp|^2 < reach^2.
   const Vec3 r_perp = r0 - t0 * B.direction;
   const Vec3 w_perp = A.direction - wu * B.direction;
   if (!clip_quadratic(w_perp.squaredNorm(), r_perp.dot(w_perp), r_perp.squaredNorm() - reach * reach,
                       lo, hi)) {
     return;
+  }
+  // Closest approach of the axes on [lo, hi]: the deepest overlap, for the point laws.
+  {
+    const double A2 = w_perp.squaredNorm(), B2 = r_perp.dot(w_perp);
+    const double s_min = A2 > 1e-18 ? std::clamp(-B2 / A2, lo, hi) : (B2 > 0.0 ? lo : hi);
+    q.deepest = std::max(0.0, reach - (r_perp + s_min * w_perp).norm());
   }
   const int k = model.stations_per_segment;
   const double station_length = A.length / k;
@@ -110,6 +119,7 @@ void mesh_quadrature(const Model& model, const State& state, int segment, const 
                      const Eigen::Isometry3d& link_pose, std::span<const int> candidates,
                      AxisQuadrature& q) {
   q.count = 0;
+  q.deepest = 0.0;
   if (candidates.empty()) return;
   const Axis A = axis_of(model, state, segment);
   const double R = model.segments.radius[segment];
@@ -153,6 +163,8 @@ void mesh_quadrature(const Model& model, const State& state, int segment, const 
     any = any || overlap[i] > 0.0;
   }
   if (!any) return;
+  // d is linear between samples, so its largest value is at a sample (point laws).
+  for (int i = 0; i < samples; ++i) q.deepest = std::max(q.deepest, overlap[i]);
   const Mat3 rot = link_pose.linear();
   for (int i = 0; i + 1 < samples; ++i) {
     const double d0 = overlap[i], d1 = overlap[i + 1];

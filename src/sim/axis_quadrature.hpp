@@ -29,6 +29,9 @@ struct AxisQuadrature {
   static constexpr int kMaxPoints = 64;
   std::array<AxisPoint, kMaxPoints> points;
   int count = 0;
+  /// m, the largest overlap along the axis (exact, not just at the quadrature nodes): the
+  /// delta of the point laws (seed Eq. 1, 2). 0 when there is no contact.
+  double deepest = 0.0;
 };
 
 /// Stem pair: integrates along a's axis over the points whose foot on b's axis lies within b

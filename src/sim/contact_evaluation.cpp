@@ -76,7 +76,9 @@ NormalSums line_law_forces(const State& state, const PlasticLaw& law_a, const Pl
 template <class PointLaw>
 NormalSums point_law_force(const PointLaw& law, const AxisQuadrature& q,
                            std::array<double, AxisQuadrature::kMaxPoints>& point_force) {
-  double deepest = 0.0, weight_sum = 0.0;
+  // The largest overlap along the axis, not only at the quadrature nodes (those lie inside the
+  // pieces, so a tilted or crossing contact would read less than its true delta).
+  double deepest = q.deepest, weight_sum = 0.0;
   for (int i = 0; i < q.count; ++i) deepest = std::max(deepest, q.points[i].overlap);
   for (int i = 0; i < q.count; ++i) {
     const double wgt = q.points[i].overlap * q.points[i].overlap * q.points[i].weight;

@@ -37,7 +37,7 @@ BuiltScenario random_bed() {
   g.wall_thickness = Distribution::constant(0.5e-3);
   g.placement.type = PlacementSpec::Type::Fill;
   g.placement.region.lo = Vec3(0, 0, 0);
-  g.placement.region.hi = Vec3(0.08, 0.08, 0.08);
+  g.placement.region.hi = Vec3(0.1, 0.1, 0.1);
   g.placement.random_orientation = true;
   sc.stems.push_back(g);
   sc.simulation.duration = 0.01;

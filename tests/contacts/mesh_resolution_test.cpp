@@ -65,8 +65,9 @@ void expect_same_on_coarse_and_fine(const std::string& law, double (*analytic)(c
     EXPECT_NEAR(f_fine / f_coarse, 1.0, 0.005);
     EXPECT_NEAR(f_coarse, expected, 1e-9 * expected);
     EXPECT_NEAR(f_fine, expected, 1e-9 * expected);
-    // The plate is flat: the force is normal to it, and the stem feels the opposite.
-    EXPECT_NEAR(fine.on_plate.head<2>().norm(), 0.0, 1e-12 * expected);
+    // The plate is flat: the force is normal to it (to the float precision of mesh vertices
+    // read through assimp), and the stem feels the opposite.
+    EXPECT_NEAR(fine.on_plate.head<2>().norm(), 0.0, 1e-6 * expected);
     EXPECT_NEAR((fine.on_plate + fine.on_stem).norm(), 0.0, 1e-12 * expected);
   }
 }

@@ -10,7 +10,7 @@ if(TARGET stemsim_app AND TARGET stemsim)
     plastic_outputs_test.cpp)
   target_link_libraries(plastic_sim_tests PRIVATE stemsim_app GTest::gtest_main)
   target_compile_definitions(plastic_sim_tests PRIVATE
-    STEMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STEMSIM_SOURCE_DIR="${STEMSIM_SOURCE_DIR}"
     STEMSIM_BINARY="$<TARGET_FILE:stemsim>")
   add_dependencies(plastic_sim_tests stemsim)
   gtest_discover_tests(plastic_sim_tests DISCOVERY_TIMEOUT 60)

@@ -57,17 +57,18 @@ class ResidualContact : public ::testing::Test {
     return c;
   }
 
-  /// State with stem 0 straight at its build pose (history kept from `history`) and stem 1
+  /// State at the end of the crushing run (plate lifted) with stem 0 straight at its build
+  /// pose carrying the plastic history of `history` (crushed, or the virgin build state) and stem 1
   /// turned by phi about z over stem 0's centre with overlap delta; everything at rest.
   static State lay_on(const State& history, double phi, double delta) {
     const Crushed& c = crushed();
     const Model& model = *c.built.model;
     State s = c.built.state;  // build pose, virgin history
-    s.time = history.time;
+    s.time = c.crushed.time;  // the top plate is lifted out of the way
+    s.machine_position = c.crushed.machine_position;
     s.d_max = history.d_max;
     s.damaged = history.damaged;
     s.d_max_partner = history.d_max_partner;
-    s.machine_position = history.machine_position;
     const double R = 0.5 * c.scenario.stems[0].outer_diameter.nominal();
     // Stem 1 is built along x at y = 0.2, z = R: to stem 0's axis, turned, raised by 2R - delta.
     test::place_stem_rigidly(model, s, 1, Quat::Identity(), Vec3(0, -0.2, -R));

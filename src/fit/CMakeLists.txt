@@ -1,0 +1,16 @@
+# `stemsim fit`: fitting the plastic contact law to a measured compression test (interface.md
+# "Measurement CSV for stemsim fit"; physics.md §2).
+add_library(stemsim_fit STATIC
+  column_header.cpp
+  measurement_csv.cpp
+  branches.cpp
+  contact_mapping.cpp
+  nelder_mead.cpp
+  fit_quality.cpp
+  virgin_fit.cpp
+  law_replay.cpp
+  plasticity_fit.cpp
+  contact_fit.cpp
+  params_yaml.cpp
+  fit_plot.cpp)
+target_link_libraries(stemsim_fit PUBLIC stemsim_core stemsim_contact stemsim_output fmt::fmt)

@@ -1,0 +1,181 @@
+#include "fit/virgin_fit.hpp"
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "contact/virgin_curve.hpp"
+#include "fit/nelder_mead.hpp"
+
+namespace stemsim {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Least squares of f on the hinge basis for corners d_y < d_t (d_t = inf: two lines).
+/// Returns the slopes (k_e, k_p, k_d) and the SSE; SSE = inf when k_e <= 0.
+struct HingeSolution {
+  double k_e = 0.0, k_p = 0.0, k_d = 0.0, sse = kInf;
+};
+HingeSolution solve_hinge(const std::vector<double>& d, const std::vector<double>& f, double d_y,
+                          double d_t) {
+  const int m = std::isfinite(d_t) ? 3 : 2;
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  auto basis = [&](double x) {
+    return Eigen::Vector3d(std::min(x, d_y), std::clamp(x - d_y, 0.0, d_t - d_y),
+                           m == 3 ? std::max(x - d_t, 0.0) : 0.0);
+  };
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Eigen::Vector3d phi = basis(d[i]);
+    a += phi * phi.transpose();
+    b += phi * f[i];
+  }
+  HingeSolution s;
+  const Eigen::MatrixXd am = a.topLeftCorner(m, m);
+  if (std::abs(am.determinant()) <= 1e-300) return s;
+  const Eigen::VectorXd k = am.ldlt().solve(b.head(m));
+  s.k_e = k[0];
+  s.k_p = k[1];
+  s.k_d = m == 3 ? k[2] : 0.0;
+  if (!(s.k_e > 0.0)) return s;
+  double sse = 0.0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double r = f[i] - basis(d[i]).head(m).dot(k);
+    sse += r * r;
+  }
+  s.sse = sse;
+  return s;
+}
+
+}  // namespace
+
+HingeGuess hinge_guess(const std::vector<double>& d, const std::vector<double>& f, bool touch) {
+  const double d_end = *std::max_element(d.begin(), d.end());
+  constexpr int kCorners = 60;
+  HingeSolution best;
+  double best_y = 0.0, best_t = kInf;
+  auto consider = [&](double d_y, double d_t) {
+    const HingeSolution s = solve_hinge(d, f, d_y, d_t);
+    if (s.sse < best.sse) best = s, best_y = d_y, best_t = d_t;
+  };
+  for (int i = 1; i <= kCorners; ++i) {
+    const double d_y = d_end * 0.97 * i / kCorners;
+    if (!touch) {
+      consider(d_y, kInf);
+      continue;
+    }
+    for (int j = 1; j <= kCorners / 2; ++j) {
+      const double d_t = d_y + (0.97 * d_end - d_y) * j / (kCorners / 2 + 1);
+      if (d_t > d_y) consider(d_y, d_t);
+    }
+  }
+  // Finer search around the best corner(s).
+  const double step = d_end * 0.97 / kCorners;
+  const double y0 = best_y, t0 = best_t;
+  for (int i = -10; i <= 10; ++i) {
+    const double d_y = y0 + 0.1 * step * i;
+    if (d_y <= 0.0) continue;
+    if (!std::isfinite(t0)) {
+      consider(d_y, kInf);
+      continue;
+    }
+    for (int j = -10; j <= 10; ++j) {
+      const double d_t = t0 + 0.1 * step * j;
+      if (d_t > d_y) consider(d_y, d_t);
+    }
+  }
+  HingeGuess g;
+  g.sse = best.sse;
+  g.curve.k_e = best.k_e;
+  g.curve.f_y = best.k_e * best_y;
+  g.curve.k_p = best.k_p;
+  g.curve.d_touch = std::isfinite(best_t) ? best_t : 0.0;
+  g.curve.k_d = best.k_d;
+  return g;
+}
+
+VirginFit fit_virgin_curve(const std::vector<double>& d, const std::vector<double>& f,
+                           const VirginFitOptions& options) {
+  if (d.size() != f.size() || d.size() < 5)
+    throw std::invalid_argument("fit_virgin_curve: needs >= 5 (d, f) points");
+  const double d_end = *std::max_element(d.begin(), d.end());  // m
+  const double f_end = *std::max_element(f.begin(), f.end());  // N/m
+  if (!(d_end > 0.0) || !(f_end > 0.0))
+    throw std::invalid_argument("fit_virgin_curve: no point with d > 0 and f > 0");
+  const double D = options.outer_diameter, t = options.wall_thickness;
+  const bool have_section = D > 0.0 && t > 0.0 && t <= 0.5 * D;
+
+  VirginFit fit;
+  const HingeGuess two = hinge_guess(d, f, false);
+  const HingeGuess three = hinge_guess(d, f, true);
+  CurveSpec c = two.curve;
+  const std::size_t beyond = static_cast<std::size_t>(
+      std::count_if(d.begin(), d.end(), [&](double x) { return x > three.curve.d_touch; }));
+  const bool densifies = three.curve.d_touch > 0.0 && three.sse < 0.5 * two.sse &&
+                         three.curve.k_d > 0.05 * three.curve.k_e &&
+                         three.curve.k_d > 3.0 * std::max(three.curve.k_p, 0.0) && beyond >= 5;
+  if (densifies) c = three.curve;
+  c.k_p = std::max(c.k_p, 1e-3 * c.k_e);  // the law needs k_p >= 0; start inside
+  if (c.f_y >= 0.9 * c.k_e * d_end)
+    fit.notes.push_back("the data barely pass the elastic range: f_y is uncertain");
+
+  if (!densifies) {
+    c.d_touch = have_section ? 0.5 * (D - 2.0 * t) : 2.0 * d_end;
+    c.k_d = VirginCurve::kDensificationRatio * c.k_e;
+  }
+  if (D > 0.0 && c.d_touch >= D) c.d_touch = 0.95 * D;
+  // Touch corner reached when the data enter its blend [d_touch - w_t, ...] (virgin_curve.hpp).
+  const double d_y = c.f_y / c.k_e;
+  const bool touch_free = densifies || d_end > c.d_touch - 0.2 * (c.d_touch - d_y);
+
+  std::vector<double> x{std::log(c.k_e), std::log(c.f_y), std::log(c.k_p)};
+  if (touch_free) {
+    x.push_back(std::log(c.d_touch));
+    x.push_back(std::log(c.k_d));
+  }
+  const double scale = 1.0 / (f_end * f_end);
+  auto curve_of = [&](const std::vector<double>& p) {
+    CurveSpec s = c;
+    s.k_e = std::exp(p[0]);
+    s.f_y = std::exp(p[1]);
+    s.k_p = std::exp(p[2]);
+    if (touch_free) {
+      s.d_touch = std::exp(p[3]);
+      s.k_d = std::exp(p[4]);
+    }
+    return s;
+  };
+  auto cost = [&](const std::vector<double>& p) {
+    const CurveSpec s = curve_of(p);
+    if (!std::isfinite(s.k_e) || !std::isfinite(s.f_y) || !std::isfinite(s.k_p) ||
+        !std::isfinite(s.d_touch) || !std::isfinite(s.k_d) || !(s.k_e > 0.0) || !(s.f_y > 0.0) ||
+        !(s.d_touch > 0.0) || (D > 0.0 && s.d_touch >= D))
+      return kInf;
+    const VirginCurve curve = VirginCurve::from_curve(s, SourceRef{});
+    double sse = 0.0;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const double r = f[i] - curve.force(d[i]);
+      sse += r * r;
+    }
+    return sse * scale / double(d.size());
+  };
+  const NelderMeadResult r = nelder_mead(cost, x, NelderMeadOptions{0.1, 1e-12, 4000, 8});
+  fit.curve = curve_of(r.x);
+  fit.touch_fitted = touch_free;
+  fit.rms = std::sqrt(r.value / scale);
+  if (!touch_free)
+    fit.notes.push_back(fmt::format(
+        "the data do not reach wall contact: d_touch = {} and k_d = {} k_e are {}, not fitted",
+        have_section ? "(D - 2t)/2" : "2 x the largest deformation measured",
+        VirginCurve::kDensificationRatio,
+        have_section ? "from --diameter/--wall" : "placeholders (give --diameter/--wall)"));
+  return fit;
+}
+
+}  // namespace stemsim

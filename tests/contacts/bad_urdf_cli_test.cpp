@@ -1,0 +1,72 @@
+// Issue 3 / interface.md: a bad machine through the command line (malformed XML, a missing
+// mesh file, an unknown joint in `motion`) exits with code 2 and a message on stderr that
+// names the file and line, the element or key, and the reason; nothing is written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "test_support.hpp"
+
+namespace stemsim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadInput {
+  CliResult result;
+  bool wrote_outputs = false;
+};
+
+BadInput run_bad(const std::string& scenario) {
+  ScratchDir dir("bad-urdf");
+  BadInput b;
+  b.result = run_stemsim(
+      {"run", (data_dir() / scenario).string(), "--out", (dir / "out").string(), "--quiet"},
+      dir.path());
+  b.wrote_outputs = fs::exists(dir / "out" / "summary.json");
+  return b;
+}
+
+void expect_mentions(const std::string& text, const std::vector<std::string>& parts) {
+  for (const std::string& p : parts) EXPECT_NE(text.find(p), std::string::npos) << p << " in: " << text;
+}
+
+TEST(BadUrdfCli, MalformedXmlNamesTheUrdfLineElementAndParserReason) {
+  const BadInput b = run_bad("malformed-urdf.yaml");
+  EXPECT_EQ(b.result.exit_code, 2);
+  EXPECT_FALSE(b.wrote_outputs);
+  const std::string urdf = (data_dir() / "malformed.urdf").string();
+  // Line 10 holds the misspelt end tag of <link name="base_plate">.
+  expect_mentions(b.result.err, {urdf + ":10:", "link[base_plate]", "expected well-formed XML",
+                                 "Error reading end tag"});
+}
+
+TEST(BadUrdfCli, MissingMeshNamesTheUrdfLinkElementAndPath) {
+  const BadInput b = run_bad("missing-mesh.yaml");
+  EXPECT_EQ(b.result.exit_code, 2);
+  EXPECT_FALSE(b.wrote_outputs);
+  const std::string urdf = (data_dir() / "missing-mesh.urdf").string();
+  expect_mentions(b.result.err, {urdf + ":14:", "link[top_plate].collision.geometry.mesh",
+                                 "meshes/no-such-plate.stl", "does not exist"});
+}
+
+TEST(BadUrdfCli, UnknownJointInMotionNamesTheScenarioKeyAndTheKnownJoints) {
+  const BadInput b = run_bad("unknown-joint.yaml");
+  EXPECT_EQ(b.result.exit_code, 2);
+  EXPECT_FALSE(b.wrote_outputs);
+  const std::string scenario = (data_dir() / "unknown-joint.yaml").string();
+  expect_mentions(b.result.err, {scenario + ":7:", "motion.1.joint", "plunger_slide",
+                                 "a movable joint of", "top_plate_slide"});
+}
+
+TEST(BadUrdfCli, CheckRejectsTheSameInputsWithCode2) {
+  for (const char* scenario : {"malformed-urdf.yaml", "missing-mesh.yaml", "unknown-joint.yaml"}) {
+    ScratchDir dir("bad-urdf-check");
+    const CliResult r = run_stemsim({"check", (data_dir() / scenario).string()}, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << scenario;
+    EXPECT_NE(r.err.find("error: "), std::string::npos) << scenario << ": " << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace stemsim::test

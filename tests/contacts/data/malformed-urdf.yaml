@@ -1,0 +1,20 @@
+# Bad-URDF test: the machine is not well-formed XML.
+name: malformed-urdf
+machine: malformed.urdf
+materials:
+  wheat:
+    wall_density: 1500
+    youngs_modulus: 5.0e9
+    contact:
+      steel: {model: linear, k: 1.0e5}
+stems:
+  - material: wheat
+    length: 0.05
+    outer_diameter: 0.0035
+    wall_thickness: 0.0005
+    segments: 5
+    placement: {type: line, start: [-0.025, 0, 0.00175], direction: [1, 0, 0]}
+simulation:
+  duration: 0.01
+output:
+  vtk: false

@@ -1,0 +1,16 @@
+# `stemsim fit` (src/fit): CSV reading, branch splitting, recovery of a known law from
+# synthetic measurements, params file read back by the scenario reader, CLI exit codes.
+if(TARGET stemsim_fit)
+  add_executable(fit_tests
+    csv_reader_test.cpp
+    branches_test.cpp
+    nelder_mead_test.cpp
+    fit_recovery_test.cpp
+    params_roundtrip_test.cpp
+    fit_cli_test.cpp)
+  target_link_libraries(fit_tests PRIVATE stemsim_fit stemsim_scenario GTest::gtest_main
+    GTest::gmock)
+  target_compile_definitions(fit_tests PRIVATE STEMSIM_BINARY="$<TARGET_FILE:stemsim>")
+  add_dependencies(fit_tests stemsim)
+  gtest_discover_tests(fit_tests DISCOVERY_TIMEOUT 60)
+endif()
