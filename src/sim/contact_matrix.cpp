@@ -85,7 +85,6 @@ ContactMatrix::ContactMatrix(const Scenario& sc, const Model& model,
         cached = cache.emplace(key, pl).first;
       }
       laws_[s * partners + p] = cached->second;
-      if (p < model.materials.size()) has_stem_stem_ = true;
     }
   }
 }

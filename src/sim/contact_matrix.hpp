@@ -40,13 +40,10 @@ class ContactMatrix {
   }
   /// Largest tangent stiffness (N/m) a contact can reach on each segment (time step).
   std::vector<double> max_contact_stiffness(const Model& model) const;
-  /// Whether any stem-stem law exists (else stem pairs are skipped in the broadphase).
-  bool has_stem_stem() const { return has_stem_stem_; }
 
  private:
   std::vector<std::string> partner_names_;
   std::vector<PairLaw> laws_;  // stems x partners
-  bool has_stem_stem_ = false;
 };
 
 }  // namespace stemsim

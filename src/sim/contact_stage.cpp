@@ -26,7 +26,7 @@ struct CandidateContact {
 
 class DemContactStage final : public ContactStage {
  public:
-  DemContactStage(const Model& model, const State& state);
+  explicit DemContactStage(const Model& model);
   ContactPower compute(const Model& model, State& state, StageTimer& timer, double dt) override;
   void update_history(const Model& model, State& state) override;
   double plastic_work(const Model&, const State&) const override {
@@ -37,7 +37,7 @@ class DemContactStage final : public ContactStage {
   double residual_deformation(const Model& model, const State& state, int station) const override;
 
  private:
-  void update_machine(const Model& model, State& state);
+  void update_machine(State& state);
   void rebuild_contacts(const Model& model, const State& state);
   void gather(const Model& model, State& state, ContactPower& power);
 
@@ -58,7 +58,7 @@ class DemContactStage final : public ContactStage {
   double stored_elastic_energy_ = 0.0;  // J, now
 };
 
-DemContactStage::DemContactStage(const Model& model, const State& state) {
+DemContactStage::DemContactStage(const Model& model) {
   matrix_ = model.contacts.get();
   machine_ = model.machine.get();
   std::vector<std::pair<Vec3, Vec3>> link_boxes;
@@ -85,11 +85,9 @@ DemContactStage::DemContactStage(const Model& model, const State& state) {
   // Verlet skin: half the smallest radius (m); pairs are re-found when anything moved by half.
   const double skin = model.segments.size() > 0 ? 0.5 * r_min : 1e-3;
   broadphase_ = std::make_unique<Broadphase>(model, std::move(link_boxes), skin);
-  (void)state;
 }
 
-void DemContactStage::update_machine(const Model& model, State& state) {
-  (void)model;
+void DemContactStage::update_machine(State& state) {
   if (!machine_) return;
   machine_->joint_state(state.time, state.machine_position, state.machine_velocity);
   link_poses_ = machine_->description.link_poses(state.machine_position);
@@ -102,7 +100,6 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   triangles_.clear();
   std::vector<int> found;
   const auto& seg = model.segments;
-  const int stem_partners = static_cast<int>(model.materials.size());
   if (matrix_) {
     for (const SegmentPair& p : broadphase_->segment_pairs()) {
       const int sa = seg.stem[p.a], sb = seg.stem[p.b];
@@ -140,7 +137,6 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
       contacts_.push_back(c);
     }
   }
-  (void)stem_partners;
   // Per-segment rows of the contacts touching it, in contact order (deterministic gather).
   const std::size_t n = seg.size();
   seg_offsets_.assign(n + 1, 0);
@@ -161,7 +157,7 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
 ContactPower DemContactStage::compute(const Model& model, State& state, StageTimer& timer,
                                       double dt) {
   ContactPower power;
-  timer.time(Stage::Machine, [&] { update_machine(model, state); });
+  timer.time(Stage::Machine, [&] { update_machine(state); });
   timer.time(Stage::Broadphase, [&] {
     if (broadphase_->update(model, state, link_poses_)) rebuild_contacts(model, state);
   });
@@ -269,9 +265,9 @@ double DemContactStage::residual_deformation(const Model& model, const State& st
 
 }  // namespace
 
-std::unique_ptr<ContactStage> make_contact_stage(const Model& model, const State& state) {
+std::unique_ptr<ContactStage> make_contact_stage(const Model& model) {
   if (!model.contacts && !model.machine) return nullptr;
-  return std::make_unique<DemContactStage>(model, state);
+  return std::make_unique<DemContactStage>(model);
 }
 
 }  // namespace stemsim

@@ -48,6 +48,6 @@ class ContactStage {
 };
 
 /// The stage for a model (null when the model has neither contacts nor machine).
-std::unique_ptr<ContactStage> make_contact_stage(const Model& model, const State& state);
+std::unique_ptr<ContactStage> make_contact_stage(const Model& model);
 
 }  // namespace stemsim

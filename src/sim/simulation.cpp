@@ -10,7 +10,7 @@ namespace stemsim {
 
 Simulation::Simulation(std::shared_ptr<const Model> model, State initial)
     : model_(std::move(model)), state_(std::move(initial)) {
-  contacts_ = make_contact_stage(*model_, state_);
+  contacts_ = make_contact_stage(*model_);
   // Forces at t = 0 for the first half kick, and the initial energy.
   compute_forces(0.0);
   state_.energy.kinetic = kinetic_energy(*model_, state_);
