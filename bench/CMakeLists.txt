@@ -3,6 +3,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stemsim_bench.cpp)
   add_executable(stemsim_bench
     stemsim_bench.cpp
     bench_scene.cpp
+    broadphase_probe.cpp
     bullet_narrowphase.cpp
     own_narrowphase.cpp
     stage_figures.cpp

@@ -1,6 +1,7 @@
 # Benchmark bed (bench/README.md): 2000 wheat stems of 10 segments (20,000 segments), random
 # orientations, filled into the bench box, settled under gravity and pressed by the top plate.
-# Heavy mass scaling and damping make the settling short; they change no cost per step.
+# Heavy mass scaling (time step 2.2e-4 s), a fast plate and a short settle: the bed is a
+# workload, not an experiment (bench/README.md); they change no cost per step.
 name: bench-box
 machine: ../machines/bench-box/bench-box.urdf
 motion:
@@ -23,7 +24,10 @@ stems:
     outer_diameter: 0.0035
     wall_thickness: 0.0005
     segments: 10
-    placement: {type: fill, region: {box: [[-0.1, -0.1, 0.0], [0.1, 0.1, 0.2]]}, orientation: random}
+    placement:
+      type: fill
+      region: {box: [[-0.1, -0.1, 0.0], [0.1, 0.1, 0.2]]}
+      orientation: random
     initial_velocity: [0, 0, -1.0]
 simulation:
   duration: 1.0

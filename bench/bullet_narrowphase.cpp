@@ -142,6 +142,9 @@ BulletKindTiming time_world(const Model& model, const State& state, bool with_li
     t.contact_points += n;
     t.touching += n > 0;
   }
+  // Drop every pair in one pass first: removing an object scans the whole pair cache, which
+  // for 20,000 objects and 10^5 pairs would take longer than the measurement.
+  remove_all_pairs(*world.getPairCache(), dispatcher);
   for (auto& obj : objects) world.removeCollisionObject(obj.get());
   gContactBreakingThreshold = saved_threshold;
   return t;
@@ -149,11 +152,19 @@ BulletKindTiming time_world(const Model& model, const State& state, bool with_li
 
 }  // namespace
 
+void remove_all_pairs(btOverlappingPairCache& cache, btDispatcher& dispatcher) {
+  struct RemoveEvery : btOverlapCallback {
+    bool processOverlap(btBroadphasePair&) override { return true; }
+  } every;
+  cache.processAllOverlappingPairs(&every, &dispatcher);
+}
+
 BulletNarrowphaseTiming time_bullet_narrowphase(const Model& model, const State& state,
                                                 const CandidatePairs& pairs, int repeats) {
   std::unordered_set<std::uint64_t> stem_keys, link_keys;
   for (const SegmentPair& p : pairs.stem_pairs) stem_keys.insert(pair_key(p.a, p.b));
-  for (const SegmentLinkPair& p : pairs.link_pairs) link_keys.insert(pair_key(p.segment, -p.link - 1));
+  for (const SegmentLinkPair& p : pairs.link_pairs)
+    link_keys.insert(pair_key(p.segment, -p.link - 1));
   BulletNarrowphaseTiming out;
   out.stem = time_world(model, state, false, std::move(stem_keys), pairs.skin, repeats);
   out.mesh = time_world(model, state, true, std::move(link_keys), pairs.skin, repeats);

@@ -7,16 +7,19 @@
 // persistent manifolds; then repeated calls on the same configuration, the steady state).
 #include "own_narrowphase.hpp"
 
+class btOverlappingPairCache;
+class btDispatcher;
+
 namespace stemsim::bench {
 
 struct BulletKindTiming {
-  long pairs = 0;               // overlapping pairs Bullet dispatched
-  long touching = 0;            // manifolds with at least one contact point
-  long contact_points = 0;      // points in all manifolds
-  double update_aabbs_s = 0.0;  // s, btCollisionWorld::updateAabbs
-  double pair_pass_s = 0.0;     // s, computeOverlappingPairs
+  long pairs = 0;                 // overlapping pairs Bullet dispatched
+  long touching = 0;              // manifolds with at least one contact point
+  long contact_points = 0;        // points in all manifolds
+  double update_aabbs_s = 0.0;    // s, btCollisionWorld::updateAabbs
+  double pair_pass_s = 0.0;       // s, computeOverlappingPairs
   double first_dispatch_s = 0.0;  // s, first dispatchAllCollisionPairs (allocations)
-  double dispatch_s = 0.0;      // s, best repeated dispatchAllCollisionPairs
+  double dispatch_s = 0.0;        // s, best repeated dispatchAllCollisionPairs
   double ns_per_pair() const { return pairs > 0 ? 1e9 * dispatch_s / pairs : 0.0; }
   double first_ns_per_pair() const { return pairs > 0 ? 1e9 * first_dispatch_s / pairs : 0.0; }
 };
@@ -25,6 +28,10 @@ struct BulletNarrowphaseTiming {
   BulletKindTiming stem;  // capsule-capsule pairs
   BulletKindTiming mesh;  // capsule-triangle-mesh pairs
 };
+
+/// Removes every pair of a pair cache in one pass (and frees its collision algorithms), so
+/// that destroying the proxies afterwards does not scan the pair list once per proxy.
+void remove_all_pairs(btOverlappingPairCache& cache, btDispatcher& dispatcher);
 
 BulletNarrowphaseTiming time_bullet_narrowphase(const Model& model, const State& state,
                                                 const CandidatePairs& pairs, int repeats);

@@ -23,9 +23,9 @@ double seconds_since(Clock::time_point t0) {
 /// Link poses, velocities and BVHs at this state, as DemContactStage::update_machine does.
 struct MachineFrame {
   std::vector<Eigen::Isometry3d> poses;
-  std::vector<Vec3> velocity, spin;  // m/s, rad/s
-  std::vector<std::unique_ptr<LinkMeshBvh>> bvh;  // per link, null without a mesh
-  std::vector<std::pair<Vec3, Vec3>> local_boxes; // per link, empty box without a mesh
+  std::vector<Vec3> velocity, spin;                // m/s, rad/s
+  std::vector<std::unique_ptr<LinkMeshBvh>> bvh;   // per link, null without a mesh
+  std::vector<std::pair<Vec3, Vec3>> local_boxes;  // per link, empty box without a mesh
 
   MachineFrame(const Model& model, const State& state) {
     const MachineModel* machine = model.machine.get();
@@ -109,7 +109,8 @@ OwnNarrowphaseTiming time_own_narrowphase(const Model& model, const State& state
   auto mesh_pair = [&](const SegmentLinkPair& p, bool with_law) {
     const Eigen::Isometry3d& pose = frame.poses[p.link];
     const Eigen::Isometry3d local_T_world = pose.inverse();
-    const Vec3 half = state.orientation[p.segment] * Vec3(model.segments.half_length[p.segment], 0, 0);
+    const Vec3 half =
+        state.orientation[p.segment] * Vec3(model.segments.half_length[p.segment], 0, 0);
     const Vec3 e0 = local_T_world * (state.position[p.segment] - half);
     const Vec3 e1 = local_T_world * (state.position[p.segment] + half);
     const Vec3 r = Vec3::Constant(model.segments.radius[p.segment] * 1.01);

@@ -13,20 +13,20 @@
 namespace stemsim::bench {
 
 struct CandidatePairs {
-  std::vector<SegmentPair> stem_pairs;     // segment-segment
-  std::vector<SegmentLinkPair> link_pairs; // segment-machine link
-  double skin = 0.0;                       // m, the Verlet skin used
-  double seconds = 0.0;                    // s, one full broadphase rebuild
+  std::vector<SegmentPair> stem_pairs;      // segment-segment
+  std::vector<SegmentLinkPair> link_pairs;  // segment-machine link
+  double skin = 0.0;                        // m, the Verlet skin used
+  double seconds = 0.0;                     // s, one full broadphase rebuild
 };
 
 /// The candidate pairs of the contact stage at this state (one Broadphase rebuild).
 CandidatePairs candidate_pairs(const Model& model, const State& state);
 
 struct PairKindTiming {
-  long pairs = 0;            // candidate pairs of this kind
-  long active = 0;           // pairs with a contact force
-  double geometry_ns = 0.0;  // ns per candidate pair: quadrature (and mesh BVH query)
-  double total_ns = 0.0;     // ns per candidate pair: quadrature + contact law
+  long pairs = 0;                     // candidate pairs of this kind
+  long active = 0;                    // pairs with a contact force
+  double geometry_ns = 0.0;           // ns per candidate pair: quadrature (and mesh BVH query)
+  double total_ns = 0.0;              // ns per candidate pair: quadrature + contact law
   double law_ns_per_active() const {  // ns per active contact spent in the contact law
     return active > 0 ? (total_ns - geometry_ns) * pairs / active : 0.0;
   }
@@ -39,6 +39,10 @@ struct OwnNarrowphaseTiming {
   double all_ns_per_pair() const {
     const long n = stem.pairs + mesh.pairs;
     return n > 0 ? (stem.total_ns * stem.pairs + mesh.total_ns * mesh.pairs) / n : 0.0;
+  }
+  double all_geometry_ns_per_pair() const {
+    const long n = stem.pairs + mesh.pairs;
+    return n > 0 ? (stem.geometry_ns * stem.pairs + mesh.geometry_ns * mesh.pairs) / n : 0.0;
   }
 };
 

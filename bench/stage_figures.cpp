@@ -1,11 +1,12 @@
 #include "stage_figures.hpp"
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <fmt/format.h>
 #include <omp.h>
 #include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 
 #include "sim/simulation.hpp"
 
@@ -24,7 +25,8 @@ StageFigures time_steps(std::shared_ptr<const Model> model, const State& start, 
   f.threads = threads;
   f.steps = steps;
   f.segments = static_cast<long>(model->segments.size());
-  Simulation sim(model, start);
+  auto owned = std::make_unique<Simulation>(model, start);
+  Simulation& sim = *owned;
   for (long i = 0; i < warmup; ++i) sim.step();
   double r_min = 1e300;
   for (double r : model->segments.radius) r_min = std::min(r_min, r);
@@ -45,6 +47,9 @@ StageFigures time_steps(std::shared_ptr<const Model> model, const State& start, 
     f.stage_seconds[s] = sim.timer().seconds(stage) - before.seconds(stage);
   }
   if (end) *end = sim.state();
+  const auto d0 = std::chrono::steady_clock::now();
+  owned.reset();
+  f.teardown_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - d0).count();
   return f;
 }
 
@@ -78,10 +83,11 @@ bool RebuildCounter::check(const State& state) {
 }
 
 void print_stage_table(const StageFigures& f) {
-  fmt::print("  threads {}: {} steps of {} segments in {:.3f} s wall, {:.3f} s CPU "
-             "({:.2f} cores busy), {} pair-list rebuilds\n",
-             f.threads, f.steps, f.segments, f.wall_seconds, f.cpu_seconds,
-             f.cpu_seconds / f.wall_seconds, f.rebuilds);
+  fmt::print(
+      "  threads {}: {} steps of {} segments in {:.3f} s wall, {:.3f} s CPU "
+      "({:.2f} cores busy), {} pair-list rebuilds\n",
+      f.threads, f.steps, f.segments, f.wall_seconds, f.cpu_seconds, f.cpu_seconds / f.wall_seconds,
+      f.rebuilds);
   fmt::print("    {:<12} {:>10} {:>8} {:>16}\n", "stage", "ms/step", "share", "segment-steps/s");
   double staged = 0.0;
   for (Stage s : kStepStages) {
@@ -93,8 +99,12 @@ void print_stage_table(const StageFigures& f) {
   const double other = f.wall_seconds - staged;
   fmt::print("    {:<12} {:>10.3f} {:>7.1f}%\n", "(untimed)", 1e3 * other / f.steps,
              100.0 * other / f.wall_seconds);
-  fmt::print("    {:<12} {:>10.3f} {:>7.1f}% {:>16.4g}\n", "whole step", 1e3 * f.wall_seconds / f.steps,
-             100.0, f.segment_steps_per_second());
+  fmt::print("    {:<12} {:>10.3f} {:>7.1f}% {:>16.4g}\n", "whole step",
+             1e3 * f.wall_seconds / f.steps, 100.0, f.segment_steps_per_second());
+  if (f.threads == 1) {
+    fmt::print("    {:<12} {:>10.3f} {:>8} {:>16.4g}  (per CPU second: the rate of an idle core)\n",
+               "CPU time", 1e3 * f.cpu_seconds / f.steps, "", f.segments * f.steps / f.cpu_seconds);
+  }
   // A step without a pair-list rebuild costs about the whole step minus the broadphase share.
   const double broad = f.stage_seconds[static_cast<int>(Stage::Broadphase)];
   if (f.rebuilds > 0) {
@@ -104,6 +114,8 @@ void print_stage_table(const StageFigures& f) {
   const double no_rebuild = (f.wall_seconds - broad) / f.steps;
   fmt::print("    {:<12} {:>10.3f} {:>8} {:>16.4g}\n", "w/o rebuilds", 1e3 * no_rebuild, "",
              f.segments / no_rebuild);
+  fmt::print("    destroying the Simulation took {:.2f} s (not in the figures)\n",
+             f.teardown_seconds);
 }
 
 }  // namespace stemsim::bench

@@ -13,7 +13,7 @@ namespace stemsim::bench {
 
 /// The stages a step is made of (Sensors and Output are not part of Simulation::step).
 inline constexpr std::array<Stage, 7> kStepStages = {
-    Stage::Machine, Stage::Joints,     Stage::BodyForces, Stage::Broadphase,
+    Stage::Machine,     Stage::Joints,    Stage::BodyForces, Stage::Broadphase,
     Stage::Narrowphase, Stage::Integrate, Stage::History};
 
 struct StageFigures {
@@ -23,6 +23,7 @@ struct StageFigures {
   double wall_seconds = 0.0;  // s, the whole loop of steps
   double cpu_seconds = 0.0;   // s, process CPU time over the same steps (all threads)
   std::array<double, static_cast<int>(Stage::Count)> stage_seconds{};  // s per stage, summed
+  double teardown_seconds = 0.0;  // s, ~Simulation (not part of any step)
   long rebuilds = 0;  // steps whose broadphase rebuilt the pair list (criterion mirrored)
 
   double segment_steps_per_second() const {
@@ -53,7 +54,7 @@ class RebuildCounter {
 
  private:
   const Model& model_;
-  double skin_;  // m
+  double skin_;                    // m
   std::vector<Vec3> end0_, end1_;  // m, segment ends at the last rebuild
   std::vector<double> joint_q_;    // m or rad, machine joints at the last rebuild
   long count_ = 0;

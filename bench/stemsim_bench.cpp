@@ -3,15 +3,17 @@
 // each stage for 1 and 2 threads, our narrowphase per pair (plastic and linear law) against
 // Bullet's own on the same pairs, and ends with one line per thread count:
 //   segment-steps/s=<number> threads=<n> segments=<n>
+#include <fmt/format.h>
+#include <omp.h>
+
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <fmt/format.h>
-#include <omp.h>
 #include <string>
 #include <variant>
 
 #include "bench_scene.hpp"
+#include "broadphase_probe.hpp"
 #include "bullet_narrowphase.hpp"
 #include "own_narrowphase.hpp"
 #include "scenario/scenario_reader.hpp"
@@ -25,10 +27,10 @@ using namespace stemsim::bench;
 namespace {
 
 struct Options {
-  int stems = 0;         // 0 = as in bench-box.yaml (2000)
-  long settle = 300;     // steps before timing (gravity + plate)
-  long steps = 15;       // timed steps per thread count
-  int repeats = 3;       // passes of the frozen-configuration narrowphase timings
+  int stems = 0;      // 0 = as in bench-box.yaml (2000)
+  long settle = 240;  // steps before timing (gravity + plate)
+  long steps = 15;    // timed steps per thread count
+  int repeats = 5;    // passes of the frozen-configuration narrowphase timings
 };
 
 Options parse(int argc, char** argv) {
@@ -36,12 +38,17 @@ Options parse(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const char* v = argv[i + 1];
-    if (key == "--stems") o.stems = std::atoi(v);
-    else if (key == "--settle") o.settle = std::atol(v);
-    else if (key == "--steps") o.steps = std::atol(v);
-    else if (key == "--repeats") o.repeats = std::atoi(v);
+    if (key == "--stems")
+      o.stems = std::atoi(v);
+    else if (key == "--settle")
+      o.settle = std::atol(v);
+    else if (key == "--steps")
+      o.steps = std::atol(v);
+    else if (key == "--repeats")
+      o.repeats = std::atoi(v);
     else {
-      fmt::print(stderr, "usage: stemsim_bench [--stems N] [--settle N] [--steps N] [--repeats N]\n");
+      fmt::print(stderr,
+                 "usage: stemsim_bench [--stems N] [--settle N] [--steps N] [--repeats N]\n");
       std::exit(2);
     }
   }
@@ -63,29 +70,32 @@ void print_bed(const char* label, const Simulation& sim) {
   }
   z_mean /= std::max<std::size_t>(1, s.position.size());
   const double plate_force = sim.link_loads().empty() ? 0.0 : sim.link_loads()[0].force.z();
-  fmt::print("{}: t {:.4f} s, plate at {:.4f} m, bed top {:.4f} m, mean z {:.4f} m, "
-             "v_max {:.3g} m/s, plate force {:.4g} N\n",
-             label, s.time, sim.link_poses()[plate].translation().z(), z_top, z_mean, v_max, plate_force);
+  fmt::print(
+      "{}: t {:.4f} s, plate at {:.4f} m, bed top {:.4f} m, mean z {:.4f} m, "
+      "v_max {:.3g} m/s, plate force {:.4g} N\n",
+      label, s.time, sim.link_poses()[plate].translation().z(), z_top, z_mean, v_max, plate_force);
 }
 
 void print_own(const char* law, const OwnNarrowphaseTiming& t) {
-  fmt::print("  ours, {} law: stem pairs {:.1f} ns/pair ({:.1f} geometry + {:.1f} law), "
-             "{:.1f} ns/active contact ({} of {} active)\n",
-             law, t.stem.total_ns, t.stem.geometry_ns, t.stem.total_ns - t.stem.geometry_ns,
-             t.stem.total_ns_per_active(), t.stem.active, t.stem.pairs);
-  fmt::print("  ours, {} law: mesh pairs {:.1f} ns/pair ({:.1f} geometry + {:.1f} law), "
-             "{:.1f} ns/active contact ({} of {} active)\n",
-             law, t.mesh.total_ns, t.mesh.geometry_ns, t.mesh.total_ns - t.mesh.geometry_ns,
-             t.mesh.total_ns_per_active(), t.mesh.active, t.mesh.pairs);
+  fmt::print(
+      "  ours, {} law: stem pairs {:.1f} ns/pair ({:.1f} geometry + {:.1f} law), "
+      "{:.1f} ns/active contact ({} of {} active)\n",
+      law, t.stem.total_ns, t.stem.geometry_ns, t.stem.total_ns - t.stem.geometry_ns,
+      t.stem.total_ns_per_active(), t.stem.active, t.stem.pairs);
+  fmt::print(
+      "  ours, {} law: mesh pairs {:.1f} ns/pair ({:.1f} geometry + {:.1f} law), "
+      "{:.1f} ns/active contact ({} of {} active)\n",
+      law, t.mesh.total_ns, t.mesh.geometry_ns, t.mesh.total_ns - t.mesh.geometry_ns,
+      t.mesh.total_ns_per_active(), t.mesh.active, t.mesh.pairs);
 }
 
 void print_bullet(const char* kind, const BulletKindTiming& b, double ours_ns) {
-  fmt::print("  bullet, {} pairs: {} pairs, {:.1f} ns/pair steady ({:.1f} first call), "
-             "{} touching manifolds, {} points; updateAabbs {:.2f} ms, pair pass {:.2f} ms; "
-             "ours is {:.1f}x cheaper\n",
-             kind, b.pairs, b.ns_per_pair(), b.first_ns_per_pair(), b.touching, b.contact_points,
-             1e3 * b.update_aabbs_s, 1e3 * b.pair_pass_s,
-             ours_ns > 0.0 ? b.ns_per_pair() / ours_ns : 0.0);
+  fmt::print(
+      "  bullet, {} pairs: {} pairs, {:.1f} ns/pair steady ({:.1f} first call), "
+      "{} touching manifolds, {} points; updateAabbs {:.2f} ms, pair pass {:.2f} ms; "
+      "bullet / ours (geometry + law) = {:.2f}\n",
+      kind, b.pairs, b.ns_per_pair(), b.first_ns_per_pair(), b.touching, b.contact_points,
+      1e3 * b.update_aabbs_s, 1e3 * b.pair_pass_s, ours_ns > 0.0 ? b.ns_per_pair() / ours_ns : 0.0);
 }
 
 }  // namespace
@@ -99,10 +109,11 @@ int main(int argc, char** argv) {
   BenchScene scene = load_bench_scene(yaml, LawChoice::Plastic, opt.stems);
   const std::shared_ptr<const Model> model = scene.built.model;
   const long segments = static_cast<long>(model->segments.size());
-  fmt::print("bed: {} stems, {} segments, built in {:.2f} s; time step {:.4g} s "
-             "(stable limit {:.4g} s), mass scaling {:g}\n",
-             model->stems.size(), segments, seconds_since(start), model->time_step,
-             model->time_step_limit, model->mass_scaling);
+  fmt::print(
+      "bed: {} stems, {} segments, built in {:.2f} s; time step {:.4g} s "
+      "(stable limit {:.4g} s), mass scaling {:g}\n",
+      model->stems.size(), segments, seconds_since(start), model->time_step, model->time_step_limit,
+      model->mass_scaling);
 
   // 2. Settle under gravity while the plate comes down (2 threads, untimed).
   // On a shared machine two threads can be slower than one (a descheduled thread stalls
@@ -142,11 +153,18 @@ int main(int argc, char** argv) {
   //    linear law) and Bullet's on exactly the same candidate pairs.
   omp_set_num_threads(1);
   const CandidatePairs pairs = candidate_pairs(*model, pressed_end);
-  fmt::print("frozen configuration at t {:.4f} s: {} stem pairs, {} mesh pairs "
-             "({:.2f} candidate pairs per segment), broadphase rebuild {:.1f} ms\n",
-             pressed_end.time, pairs.stem_pairs.size(), pairs.link_pairs.size(),
-             double(pairs.stem_pairs.size() + pairs.link_pairs.size()) / segments,
-             1e3 * pairs.seconds);
+  fmt::print(
+      "frozen configuration at t {:.4f} s: {} stem pairs, {} mesh pairs "
+      "({:.2f} candidate pairs per segment), broadphase rebuild {:.1f} ms\n",
+      pressed_end.time, pairs.stem_pairs.size(), pairs.link_pairs.size(),
+      double(pairs.stem_pairs.size() + pairs.link_pairs.size()) / segments, 1e3 * pairs.seconds);
+  const RebuildTiming rebuild = time_dbvt_rebuild(*model, pressed_start, pressed_end, pairs.skin);
+  fmt::print(
+      "  pair-list rebuild in btDbvtBroadphase ({} steps of motion): {:.1f} ms as "
+      "sim/broadphase.cpp does it (a tree query per setAabb), {:.1f} ms with "
+      "m_deferedcollide = true; {} / {} overlapping pairs\n",
+      two.steps + 2, 1e3 * rebuild.immediate_s, 1e3 * rebuild.deferred_s, rebuild.immediate_pairs,
+      rebuild.deferred_pairs);
   const OwnNarrowphaseTiming plastic =
       time_own_narrowphase(*model, pressed_end, *model->contacts, pairs, opt.repeats);
   const auto linear_laws = linear_contact_matrix(scene.scenario, *model);
@@ -162,28 +180,35 @@ int main(int argc, char** argv) {
   const auto law_ratio = [](const PairKindTiming& p, const PairKindTiming& l) {
     return l.total_ns_per_active() > 0.0 ? p.total_ns_per_active() / l.total_ns_per_active() : 0.0;
   };
-  fmt::print("  plastic / linear per active contact (quadrature + law): stem pairs {:.2f}x, "
-             "mesh pairs {:.2f}x (goal <= 1.5x)\n",
-             law_ratio(plastic.stem, linear.stem), law_ratio(plastic.mesh, linear.mesh));
+  fmt::print(
+      "  plastic / linear per active contact (quadrature + law): stem pairs {:.2f}x, "
+      "mesh pairs {:.2f}x (goal <= 1.5x)\n",
+      law_ratio(plastic.stem, linear.stem), law_ratio(plastic.mesh, linear.mesh));
   const BulletNarrowphaseTiming bullet =
       time_bullet_narrowphase(*model, pressed_end, pairs, opt.repeats);
   print_bullet("stem", bullet.stem, plastic.stem.total_ns);
   print_bullet("mesh", bullet.mesh, plastic.mesh.total_ns);
   // Bullet's narrowphase finds contact points only; our geometry part is the same job.
-  fmt::print("  geometry only (our quadrature vs Bullet's dispatch): stem pairs {:.1f}x, "
-             "mesh pairs {:.1f}x cheaper\n",
-             bullet.stem.ns_per_pair() / plastic.stem.geometry_ns,
-             bullet.mesh.ns_per_pair() / plastic.mesh.geometry_ns);
-  const double bullet_all =
-      (bullet.stem.dispatch_s + bullet.mesh.dispatch_s) * 1e9 /
-      std::max<long>(1, bullet.stem.pairs + bullet.mesh.pairs);
-  fmt::print("  all pairs: ours {:.1f} ns/pair, bullet {:.1f} ns/pair: ours {:.1f}x cheaper "
-             "(goal >= 5x)\n",
-             plastic.all_ns_per_pair(), bullet_all, bullet_all / plastic.all_ns_per_pair());
-  const double in_sim = two.stage_seconds[static_cast<int>(Stage::Narrowphase)] * 1e9 /
-                        (double(two.steps) * double(pairs.stem_pairs.size() + pairs.link_pairs.size()));
-  fmt::print("  in the run (2 threads, narrowphase stage incl. gather / pairs at the end): "
-             "{:.1f} ns/pair\n", in_sim);
+  fmt::print(
+      "  geometry only (Bullet's dispatch finds points, no forces): bullet / ours = "
+      "{:.2f} stem pairs, {:.2f} mesh pairs\n",
+      bullet.stem.ns_per_pair() / plastic.stem.geometry_ns,
+      bullet.mesh.ns_per_pair() / plastic.mesh.geometry_ns);
+  const double bullet_all = (bullet.stem.dispatch_s + bullet.mesh.dispatch_s) * 1e9 /
+                            std::max<long>(1, bullet.stem.pairs + bullet.mesh.pairs);
+  fmt::print(
+      "  all pairs: ours (geometry + law) {:.1f} ns/pair, bullet {:.1f} ns/pair: "
+      "bullet / ours = {:.2f} (goal >= 5)\n",
+      plastic.all_ns_per_pair(), bullet_all, bullet_all / plastic.all_ns_per_pair());
+  fmt::print("  all pairs, geometry only: ours {:.1f} ns/pair: bullet / ours = {:.2f}\n",
+             plastic.all_geometry_ns_per_pair(), bullet_all / plastic.all_geometry_ns_per_pair());
+  const double in_sim =
+      two.stage_seconds[static_cast<int>(Stage::Narrowphase)] * 1e9 /
+      (double(two.steps) * double(pairs.stem_pairs.size() + pairs.link_pairs.size()));
+  fmt::print(
+      "  in the run (2 threads, narrowphase stage incl. gather / pairs at the end): "
+      "{:.1f} ns/pair\n",
+      in_sim);
 
   fmt::print("total {:.1f} s\n", seconds_since(start));
   for (const StageFigures* f : {&one, &two}) {

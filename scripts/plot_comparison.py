@@ -10,14 +10,17 @@ reads the sensors.csv of the three runs, e.g.
   stemsim run machines/plate-press/single-stem-compare-hertz.yaml  --out out/hertz
   scripts/plot_comparison.py out/plastic out/linear out/hertz --out comparison.svg
 
-Plain Python (no matplotlib needed): the SVG is written by hand. The force axis is clipped at
+Plain Python (no matplotlib needed): the SVG is written by hand; --png FILE also writes a
+text-free PNG of the same axes and curves for a quick look. The force axis is clipped at
 --force-max (default: 3x the plastic peak) so the crushed straw stays readable next to the
 ever-stiffening classic laws; clipped parts are drawn at the top edge and said so.
 """
 import argparse
 import csv
 import math
+import struct
 import sys
+import zlib
 
 COLOURS = {"plastic": "#c0392b", "linear": "#2471a3", "hertz": "#229954"}
 
@@ -93,6 +96,63 @@ def svg_plot(curves, force_max, title):
     return "\n".join(out) + "\n"
 
 
+def write_png(path, curves, force_max, width=760, height=500):
+    """The same axes and curves as a PNG without text (pure Python), for a quick look where
+    no SVG viewer is at hand. Grid lines at the SVG's ticks; legend colours as in the SVG."""
+    left, right, top, bottom = 70, 180, 50, 60
+    pw, ph = width - left - right, height - top - bottom
+    x_max = max(max(x) for x, _ in curves.values())
+    x_step, y_step = nice_step(x_max), nice_step(force_max)
+    x_max = math.ceil(x_max / x_step) * x_step
+    y_max = math.ceil(force_max / y_step) * y_step
+    img = bytearray(b"\xff" * (width * height * 3))
+
+    def put(x, y, rgb):
+        if 0 <= x < width and 0 <= y < height:
+            i = 3 * (y * width + x)
+            img[i:i + 3] = bytes(rgb)
+
+    def line(x0, y0, x1, y1, rgb, thick=1):
+        n = int(max(abs(x1 - x0), abs(y1 - y0))) + 1
+        for k in range(n + 1):
+            t = k / n
+            x, y = round(x0 + t * (x1 - x0)), round(y0 + t * (y1 - y0))
+            for dx in range(thick):
+                for dy in range(thick):
+                    put(x + dx, y + dy, rgb)
+
+    def px(x):
+        return left + pw * x / x_max
+
+    def py(y):
+        return top + ph * (1.0 - min(y, y_max) / y_max)
+
+    grey, black = (221, 221, 221), (0, 0, 0)
+    for i in range(int(round(x_max / x_step)) + 1):
+        line(px(i * x_step), top, px(i * x_step), top + ph, grey)
+    for i in range(int(round(y_max / y_step)) + 1):
+        line(left, py(i * y_step), left + pw, py(i * y_step), grey)
+    for a, b, c, d in ((left, top, left + pw, top), (left, top + ph, left + pw, top + ph),
+                       (left, top, left, top + ph), (left + pw, top, left + pw, top + ph)):
+        line(a, b, c, d, black)
+    for k, (name, (x, y)) in enumerate(curves.items()):
+        hexc = COLOURS.get(name, "#000000")
+        rgb = tuple(int(hexc[i:i + 2], 16) for i in (1, 3, 5))
+        for i in range(1, len(x)):
+            line(px(x[i - 1]), py(y[i - 1]), px(x[i]), py(y[i]), rgb, 2)
+        ly = top + 20 + 22 * k
+        line(left + pw + 12, ly, left + pw + 36, ly, rgb, 3)
+    raw = b"".join(b"\x00" + bytes(img[3 * width * r:3 * width * (r + 1)]) for r in range(height))
+
+    def chunk(tag, data):
+        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data))
+
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2,
+                                                                  0, 0, 0))
+                + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("plastic", help="run folder of single-stem-plate.yaml")
@@ -100,6 +160,8 @@ def main():
     p.add_argument("hertz", help="run folder of single-stem-compare-hertz.yaml")
     p.add_argument("--link", default="top_plate")
     p.add_argument("--out", default="comparison.svg")
+    p.add_argument("--png", default="",
+                   help="also write a PNG without text (quick look, no matplotlib needed)")
     p.add_argument("--force-max", type=float, default=0.0,
                    help="N, top of the force axis (default 3x the plastic peak)")
     a = p.parse_args()
@@ -110,6 +172,9 @@ def main():
     with open(a.out, "w") as f:
         f.write(svg_plot(curves, force_max, title))
     print(f"wrote {a.out}")
+    if a.png:
+        write_png(a.png, curves, force_max)
+        print(f"wrote {a.png}")
 
 
 if __name__ == "__main__":

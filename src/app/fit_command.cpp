@@ -1,8 +1,8 @@
 #include "app/fit_command.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 
 #include "core/atomic_file.hpp"
@@ -17,8 +17,8 @@
 namespace stemsim {
 
 CLI::App* add_fit_subcommand(CLI::App& app, FitCommand& cmd) {
-  auto* fit = app.add_subcommand(
-      "fit", "Fit the plastic contact law to a measured compression test (CSV)");
+  auto* fit =
+      app.add_subcommand("fit", "Fit the plastic contact law to a measured compression test (CSV)");
   fit->add_option("measurement", cmd.measurement, "Testing-machine export (CSV)")->required();
   fit->add_option("--kind", cmd.kind, "plate (stem between plates) or stem-stem")
       ->required()
@@ -29,8 +29,8 @@ CLI::App* add_fit_subcommand(CLI::App& app, FitCommand& cmd) {
   auto* diameter =
       fit->add_option("--diameter", cmd.diameter, "Stem outer diameter D, m (bounds d_touch)")
           ->check(CLI::PositiveNumber);
-  auto* wall = fit->add_option("--wall", cmd.wall, "Stem wall thickness t, m")
-                   ->check(CLI::PositiveNumber);
+  auto* wall =
+      fit->add_option("--wall", cmd.wall, "Stem wall thickness t, m")->check(CLI::PositiveNumber);
   diameter->needs(wall);
   wall->needs(diameter);
   fit->add_option("--out", cmd.out, "Parameter file to write (default: params.yaml)");
@@ -43,11 +43,12 @@ CLI::App* add_fit_subcommand(CLI::App& app, FitCommand& cmd) {
 
 int fit_command(const FitCommand& cmd) {
   if (cmd.diameter > 0.0 && cmd.wall > 0.5 * cmd.diameter)
-    throw InputError("command line", 0, "--wall",
-                     fmt::format("a wall thickness <= D/2 = {} m", exact_number(0.5 * cmd.diameter)),
-                     exact_number(cmd.wall));
-  const Measurement m =
-      read_measurement_csv(cmd.measurement, ColumnChoice{cmd.displacement_column, cmd.force_column});
+    throw InputError(
+        "command line", 0, "--wall",
+        fmt::format("a wall thickness <= D/2 = {} m", exact_number(0.5 * cmd.diameter)),
+        exact_number(cmd.wall));
+  const Measurement m = read_measurement_csv(
+      cmd.measurement, ColumnChoice{cmd.displacement_column, cmd.force_column});
   FitOptions options;
   options.mapping.kind = cmd.kind == "stem-stem" ? TestKind::StemStem : TestKind::Plate;
   options.mapping.sample_length = cmd.length;
@@ -61,9 +62,10 @@ int fit_command(const FitCommand& cmd) {
   write_file_atomically(out, contact_params_yaml(fit, context));
   std::filesystem::path plot = out;
   plot.replace_extension(".svg");
-  write_svg(plot, svg_line_plot(fit_plot(fit, options,
-                                         "stemsim fit: " +
-                                             std::filesystem::path(cmd.measurement).filename().string())));
+  write_svg(plot,
+            svg_line_plot(fit_plot(
+                fit, options,
+                "stemsim fit: " + std::filesystem::path(cmd.measurement).filename().string())));
   fmt::print("{}", fit_summary_text(fit, context));
   fmt::print("wrote {}\nwrote {}\n", out.string(), plot.string());
   return kExitOk;

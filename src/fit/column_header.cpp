@@ -112,8 +112,8 @@ bool is_displacement_name(const std::string& name) {
 }
 
 bool is_force_name(const std::string& name) {
-  return name_in(name, {"load", "force", "compressive load", "compressive force",
-                        "standard force"});
+  return name_in(name,
+                 {"load", "force", "compressive load", "compressive force", "standard force"});
 }
 
 bool is_time_name(const std::string& name) {

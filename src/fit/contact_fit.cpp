@@ -30,8 +30,8 @@ ContactFit fit_contact(const Measurement& m, const FitOptions& o) {
   fit.displacement = m.displacement;
   fit.force = m.force;
   if (make_compression_positive(fit.displacement))
-    fit.notes.push_back(fmt::format("'{}' is negative in compression: sign flipped",
-                                    m.displacement_column));
+    fit.notes.push_back(
+        fmt::format("'{}' is negative in compression: sign flipped", m.displacement_column));
   if (make_compression_positive(fit.force))
     fit.notes.push_back(
         fmt::format("'{}' is negative in compression: sign flipped", m.force_column));
@@ -67,8 +67,8 @@ ContactFit fit_contact(const Measurement& m, const FitOptions& o) {
                      "with force > 0",
                      fmt::format("{}", vd.size()));
 
-  const VirginFit vfit = fit_virgin_curve(
-      vd, vf, VirginFitOptions{o.outer_diameter, o.wall_thickness});
+  const VirginFit vfit =
+      fit_virgin_curve(vd, vf, VirginFitOptions{o.outer_diameter, o.wall_thickness});
   fit.curve = vfit.curve;
   fit.touch_fitted = vfit.touch_fitted;
   fit.notes.insert(fit.notes.end(), vfit.notes.begin(), vfit.notes.end());

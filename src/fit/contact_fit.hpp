@@ -23,12 +23,12 @@ struct FitOptions {
 };
 
 struct ContactFit {
-  CurveSpec curve;             // per contact
-  PlasticitySpec plasticity;   // elastic_limit m, lambda_p, unload_exponent
-  bool touch_fitted = false;   // d_touch, k_d from the data (else defaults, see notes)
+  CurveSpec curve;            // per contact
+  PlasticitySpec plasticity;  // elastic_limit m, lambda_p, unload_exponent
+  bool touch_fitted = false;  // d_touch, k_d from the data (else defaults, see notes)
   bool plasticity_fitted = false;
-  FitQuality virgin;           // N: virgin points against the fitted virgin curve
-  FitQuality overall;          // N: every point against the replayed law
+  FitQuality virgin;                    // N: virgin points against the fitted virgin curve
+  FitQuality overall;                   // N: every point against the replayed law
   std::vector<Branch> branches;         // on the measured points
   std::vector<double> predicted_force;  // N at each measured point (replayed law)
   std::vector<double> displacement;     // m, as used (sign-corrected)

@@ -113,7 +113,8 @@ int find_column(const std::vector<ColumnHeader>& headers, const std::string& wan
 
 Measurement read_measurement_csv(const std::filesystem::path& path, const ColumnChoice& choice) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "a readable measurement CSV file", "no such file");
+  if (!in)
+    throw InputError(path.string(), 0, "", "a readable measurement CSV file", "no such file");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_measurement_csv(ss.str(), path.string(), choice);
@@ -191,10 +192,9 @@ Measurement parse_measurement_csv(const std::string& text, const std::string& fi
       const std::string_view field = fields[static_cast<std::size_t>(c.index)];
       const auto v = parse_number(field, decimal_comma);
       if (!v)
-        throw InputError(file, line.number, h.text,
-                         fmt::format("a finite number in column {}", c.index + 1),
-                         trim(field).empty() ? std::string("an empty field")
-                                             : fmt::format("'{}'", trim(field)));
+        throw InputError(
+            file, line.number, h.text, fmt::format("a finite number in column {}", c.index + 1),
+            trim(field).empty() ? std::string("an empty field") : fmt::format("'{}'", trim(field)));
       return *v * c.factor;
     };
     m.displacement.push_back(value(disp));

@@ -37,11 +37,11 @@ std::string fit_summary_text(const ContactFit& fit, const FitReportContext& c) {
                    fit.virgin.rmse, fit.virgin.points);
   s << fmt::format("whole history:  R^2 = {:.6f}, RMSE = {:.4g} N ({} points)\n", fit.overall.r2,
                    fit.overall.rmse, fit.overall.points);
-  s << fmt::format("curve: k_e = {} N/m^2, f_y = {} N/m, k_p = {} N/m^2, d_touch = {} m, "
-                   "k_d = {} N/m^2{}\n",
-                   num(fit.curve.k_e), num(fit.curve.f_y), num(fit.curve.k_p),
-                   num(fit.curve.d_touch), num(fit.curve.k_d),
-                   fit.touch_fitted ? "" : " (d_touch, k_d not fitted)");
+  s << fmt::format(
+      "curve: k_e = {} N/m^2, f_y = {} N/m, k_p = {} N/m^2, d_touch = {} m, "
+      "k_d = {} N/m^2{}\n",
+      num(fit.curve.k_e), num(fit.curve.f_y), num(fit.curve.k_p), num(fit.curve.d_touch),
+      num(fit.curve.k_d), fit.touch_fitted ? "" : " (d_touch, k_d not fitted)");
   s << fmt::format("plasticity: elastic_limit = {} m, lambda_p = {}, unload_exponent = {}{}\n",
                    num(fit.plasticity.elastic_limit), num(fit.plasticity.lambda_p),
                    num(fit.plasticity.unload_exponent),

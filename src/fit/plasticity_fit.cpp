@@ -96,21 +96,21 @@ PlasticityFit fit_plasticity(const VirginCurve& virgin, const CurveSpec& curve,
   double lambda = -1.0, d_y = -1.0;
   if (pairs.size() >= 2) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (const Pair& p : pairs) sx += p.d_max, sy += p.d_p, sxx += p.d_max * p.d_max,
-                                     sxy += p.d_max * p.d_p;
+    for (const Pair& p : pairs)
+      sx += p.d_max, sy += p.d_p, sxx += p.d_max * p.d_max, sxy += p.d_max * p.d_p;
     const double n = double(pairs.size());
     const double det = n * sxx - sx * sx;
     if (det > 0.0) {
       const double slope = (n * sxy - sx * sy) / det, intercept = (sy - slope * sx) / n;
-      if (slope > 0.0 && slope < 1.0 && -intercept / slope >= 0.0 &&
-          -intercept / slope < smallest)
+      if (slope > 0.0 && slope < 1.0 && -intercept / slope >= 0.0 && -intercept / slope < smallest)
         lambda = slope, d_y = -intercept / slope;
     }
   }
   if (lambda < 0.0) {  // one branch, or an inconsistent line: d_y from the virgin curve
     d_y = std::min(yield, 0.9 * smallest);
     double num = 0.0, den = 0.0;
-    for (const Pair& p : pairs) num += p.d_p * (p.d_max - d_y), den += (p.d_max - d_y) * (p.d_max - d_y);
+    for (const Pair& p : pairs)
+      num += p.d_p * (p.d_max - d_y), den += (p.d_max - d_y) * (p.d_max - d_y);
     lambda = std::clamp(den > 0.0 ? num / den : 0.0, 1e-3, 0.99);
     if (pairs.size() == 1)
       fit.notes.push_back("one unloading branch: elastic_limit set to f_y / k_e, not fitted");

@@ -19,10 +19,10 @@
 namespace stemsim {
 
 struct PlasticityFit {
-  PlasticitySpec plasticity;       // elastic_limit (m), lambda_p, unload_exponent
-  bool fitted = false;             // false: no usable unloading branch, defaults kept
-  int unloading_branches = 0;      // branches used in step 1
-  double rms = 0.0;                // N/m over unloading + reloading points (step 3)
+  PlasticitySpec plasticity;   // elastic_limit (m), lambda_p, unload_exponent
+  bool fitted = false;         // false: no usable unloading branch, defaults kept
+  int unloading_branches = 0;  // branches used in step 1
+  double rms = 0.0;            // N/m over unloading + reloading points (step 3)
   std::vector<std::string> notes;
 };
 

@@ -1,6 +1,5 @@
 #include "fit/virgin_fit.hpp"
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -18,38 +17,55 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Least squares of f on the hinge basis for corners d_y < d_t (d_t = inf: two lines).
-/// Returns the slopes (k_e, k_p, k_d) and the SSE; SSE = inf when k_e <= 0.
+/// Returns the slopes (k_e, k_p, k_d) and the SSE; SSE = inf when k_e <= 0. Plain doubles:
+/// this runs a few thousand times per fit (normal equations, Gaussian elimination).
 struct HingeSolution {
   double k_e = 0.0, k_p = 0.0, k_d = 0.0, sse = kInf;
 };
 HingeSolution solve_hinge(const std::vector<double>& d, const std::vector<double>& f, double d_y,
                           double d_t) {
   const int m = std::isfinite(d_t) ? 3 : 2;
-  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  auto basis = [&](double x) {
-    return Eigen::Vector3d(std::min(x, d_y), std::clamp(x - d_y, 0.0, d_t - d_y),
-                           m == 3 ? std::max(x - d_t, 0.0) : 0.0);
-  };
+  double a[3][3] = {}, b[3] = {}, ff = 0.0;
   for (std::size_t i = 0; i < d.size(); ++i) {
-    const Eigen::Vector3d phi = basis(d[i]);
-    a += phi * phi.transpose();
-    b += phi * f[i];
+    const double phi[3] = {std::min(d[i], d_y), std::clamp(d[i] - d_y, 0.0, d_t - d_y),
+                           m == 3 ? std::max(d[i] - d_t, 0.0) : 0.0};
+    for (int r = 0; r < m; ++r) {
+      b[r] += phi[r] * f[i];
+      for (int c = r; c < m; ++c) a[r][c] += phi[r] * phi[c];
+    }
+    ff += f[i] * f[i];
+  }
+  for (int r = 0; r < m; ++r)
+    for (int c = 0; c < r; ++c) a[r][c] = a[c][r];
+  double lu[3][3], k[3];
+  for (int r = 0; r < m; ++r) {
+    k[r] = b[r];
+    for (int c = 0; c < m; ++c) lu[r][c] = a[r][c];
+  }
+  for (int p = 0; p < m; ++p) {  // symmetric positive semi-definite: no pivoting needed
+    if (!(lu[p][p] > 1e-300)) return HingeSolution{};
+    for (int r = p + 1; r < m; ++r) {
+      const double q = lu[r][p] / lu[p][p];
+      for (int c = p; c < m; ++c) lu[r][c] -= q * lu[p][c];
+      k[r] -= q * k[p];
+    }
+  }
+  for (int r = m - 1; r >= 0; --r) {
+    for (int c = r + 1; c < m; ++c) k[r] -= lu[r][c] * k[c];
+    k[r] /= lu[r][r];
   }
   HingeSolution s;
-  const Eigen::MatrixXd am = a.topLeftCorner(m, m);
-  if (std::abs(am.determinant()) <= 1e-300) return s;
-  const Eigen::VectorXd k = am.ldlt().solve(b.head(m));
   s.k_e = k[0];
   s.k_p = k[1];
   s.k_d = m == 3 ? k[2] : 0.0;
   if (!(s.k_e > 0.0)) return s;
-  double sse = 0.0;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const double r = f[i] - basis(d[i]).head(m).dot(k);
-    sse += r * r;
+  // SSE = f.f - 2 k.b + k.A.k
+  double sse = ff;
+  for (int r = 0; r < m; ++r) {
+    sse -= 2.0 * k[r] * b[r];
+    for (int c = 0; c < m; ++c) sse += k[r] * a[r][c] * k[c];
   }
-  s.sse = sse;
+  s.sse = std::max(sse, 0.0);
   return s;
 }
 

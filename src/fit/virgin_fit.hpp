@@ -22,9 +22,9 @@ struct VirginFitOptions {
 };
 
 struct VirginFit {
-  CurveSpec curve;                // per contact: N/m^2, N/m, m
-  bool touch_fitted = false;      // d_touch and k_d come from the data
-  double rms = 0.0;               // N/m, root mean square residual
+  CurveSpec curve;                 // per contact: N/m^2, N/m, m
+  bool touch_fitted = false;       // d_touch and k_d come from the data
+  double rms = 0.0;                // N/m, root mean square residual
   std::vector<std::string> notes;  // what was assumed
 };
 

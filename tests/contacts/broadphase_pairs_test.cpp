@@ -3,6 +3,7 @@
 // skin (no rebuild) and beyond it (rebuild).
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
 #include <set>
 #include <utility>
@@ -122,6 +123,9 @@ TEST_F(BroadphasePairs, ContainsEveryBruteForceAabbPairOnARandomBed) {
   const PairSet listed = listed_pairs(bp);
   EXPECT_GT(expected.size(), 500u) << "the bed must be dense enough to test anything";
   EXPECT_EQ(missing(expected, listed), 0) << "of " << expected.size() << " pairs";
+  std::cout << "  " << m.segments.size() << " segments: " << expected.size()
+            << " brute-force AABB pairs, " << listed.size() << " listed (skin " << skin_ * 1e3
+            << " mm)\n";
   // Listed pairs are sorted, unique, a < b, and never neighbours of one stem.
   const auto& pairs = bp.segment_pairs();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -161,6 +165,7 @@ TEST_F(BroadphasePairs, MovesWithinTheSkinKeepEveryPairWithoutRebuilding) {
     EXPECT_EQ(missing(expected, listed_pairs(bp)), 0) << "round " << round;
   }
   EXPECT_GT(new_pairs, 0) << "the moves must create AABB overlaps that were not there";
+  std::cout << "  3 moves within the skin: " << new_pairs << " new AABB pairs, all listed\n";
   EXPECT_EQ(bp.rebuilds(), 1);
 }
 

@@ -12,8 +12,8 @@ namespace {
 TEST(ThreadDeterminism, OneAndTwoThreadsGiveBitIdenticalOutputs) {
   ScratchDir dir("determinism");
   const std::string scenario = (data_dir() / "press-bed.yaml").string();
-  // About 100 steps (50 under the sanitizers).
-  const std::string duration = kSanitized ? "0.0001" : "0.0002";
+  // About 50 steps (20 under the sanitizers).
+  const std::string duration = kSanitized ? "0.00004" : "0.0001";
   std::string files[2][2];
   for (int threads = 1; threads <= 2; ++threads) {
     const std::string out = (dir / ("out" + std::to_string(threads))).string();

@@ -1,9 +1,9 @@
 // Splitting load–unload–reload records into virgin, unloading and reloading branches.
+#include "fit/branches.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "fit/branches.hpp"
 
 namespace stemsim {
 namespace {
@@ -23,10 +23,9 @@ TEST(Branches, ThreeCyclesOfGrowingAmplitude) {
   const auto b = split_branches(x);
   // virgin, unload, reload, virgin, unload, reload, virgin, unload
   ASSERT_EQ(b.size(), 8u);
-  const BranchKind expected[] = {BranchKind::Virgin,    BranchKind::Unloading,
-                                 BranchKind::Reloading, BranchKind::Virgin,
-                                 BranchKind::Unloading, BranchKind::Reloading,
-                                 BranchKind::Virgin,    BranchKind::Unloading};
+  const BranchKind expected[] = {BranchKind::Virgin, BranchKind::Unloading, BranchKind::Reloading,
+                                 BranchKind::Virgin, BranchKind::Unloading, BranchKind::Reloading,
+                                 BranchKind::Virgin, BranchKind::Unloading};
   std::size_t covered = 0;
   for (std::size_t i = 0; i < b.size(); ++i) {
     EXPECT_EQ(b[i].kind, expected[i]) << i;

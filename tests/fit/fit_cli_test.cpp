@@ -2,10 +2,10 @@
 // a message naming file, line and column for a bad CSV.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
-#include <sys/wait.h>
 
 #include "synthetic_test_data.hpp"
 #include "temp_dir.hpp"
@@ -33,12 +33,12 @@ CommandResult run(const std::string& args) {
 
 TEST(FitCli, WritesParamsAndPlot) {
   test::TempDir dir;
-  const auto csv = dir.write(
-      "stem.csv", test::synthetic_csv(test::synthetic_rows(test::wheat_steel_cycles())));
+  const auto csv =
+      dir.write("stem.csv", test::synthetic_csv(test::synthetic_rows(test::wheat_steel_cycles())));
   const auto out = dir.path() / "out" / "params.yaml";
-  const auto r = run("fit " + csv.string() +
-                     " --kind plate --length 0.01 --diameter 0.0035 --wall 0.0005 --out " +
-                     out.string());
+  const auto r =
+      run("fit " + csv.string() +
+          " --kind plate --length 0.01 --diameter 0.0035 --wall 0.0005 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("virgin curve:   R^2 = 0.99"));
   EXPECT_THAT(r.output, HasSubstr("whole history:  R^2 = 0.99"));
@@ -73,8 +73,8 @@ TEST(FitCli, MissingColumnAndBadOptionsExitTwo) {
   EXPECT_THAT(r.output, HasSubstr(csv.string() + ":1: key 'displacement'"));
   EXPECT_EQ(run("fit " + csv.string() + " --kind sideways --length 0.01").exit_code, 2);
   EXPECT_EQ(run("fit " + csv.string() + " --kind plate").exit_code, 2);  // --length required
-  const auto wall = run("fit " + csv.string() +
-                        " --kind plate --length 0.01 --diameter 0.003 --wall 0.002");
+  const auto wall =
+      run("fit " + csv.string() + " --kind plate --length 0.01 --diameter 0.003 --wall 0.002");
   EXPECT_EQ(wall.exit_code, 2);
   EXPECT_THAT(wall.output, HasSubstr("key '--wall'"));
 }

@@ -124,8 +124,7 @@ TEST(FitRecovery, NegativeCompressionIsFlipped) {
   const ContactFit fit = fit_contact(parse_measurement_csv(test::synthetic_csv(rows), "n.csv"), o);
   EXPECT_LT(rel(fit.curve.k_e, t.curve.k_e), 0.03);
   EXPECT_THAT(fit.notes, ::testing::Contains(::testing::HasSubstr("'Load (N)' is negative")));
-  EXPECT_THAT(fit.notes,
-              ::testing::Contains(::testing::HasSubstr("'Extension (mm)' is negative")));
+  EXPECT_THAT(fit.notes, ::testing::Contains(::testing::HasSubstr("'Extension (mm)' is negative")));
 }
 
 TEST(HingeGuess, ExactCornerLines) {

@@ -1,10 +1,10 @@
 // The minimiser finds known minima.
+#include "fit/nelder_mead.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
-
-#include "fit/nelder_mead.hpp"
 
 namespace stemsim {
 namespace {

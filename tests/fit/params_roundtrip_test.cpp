@@ -33,8 +33,8 @@ ContactFit fit_of(const test::SyntheticTest& t, FitOptions& o) {
   o.mapping = ContactMapping{TestKind::Plate, t.sample_length};
   o.outer_diameter = 3.5e-3;
   o.wall_thickness = 0.5e-3;
-  return fit_contact(
-      parse_measurement_csv(test::synthetic_csv(test::synthetic_rows(t)), "m.csv"), o);
+  return fit_contact(parse_measurement_csv(test::synthetic_csv(test::synthetic_rows(t)), "m.csv"),
+                     o);
 }
 
 void expect_close(double read, double fitted) { EXPECT_NEAR(read, fitted, 1e-7 * fitted); }

@@ -17,12 +17,12 @@ namespace stemsim::test {
 struct SyntheticTest {
   CurveSpec curve;
   PlasticitySpec plasticity;
-  double sample_length = 0.01;           // m
-  std::vector<double> amplitudes_mm;     // peak gap reductions of the cycles, mm
-  bool unload = true;                    // each cycle goes back to zero gap reduction
-  double step_mm = 0.004;                // gap reduction between rows, mm
-  double noise_N = 0.0;                  // force noise amplitude (uniform in +-noise), N
-  double velocity_mm_s = 0.1;            // crosshead speed, for the time column
+  double sample_length = 0.01;        // m
+  std::vector<double> amplitudes_mm;  // peak gap reductions of the cycles, mm
+  bool unload = true;                 // each cycle goes back to zero gap reduction
+  double step_mm = 0.004;             // gap reduction between rows, mm
+  double noise_N = 0.0;               // force noise amplitude (uniform in +-noise), N
+  double velocity_mm_s = 0.1;         // crosshead speed, for the time column
 };
 
 /// Known wheat-on-steel law (machines/plate-press/wheat-steel.yaml).
@@ -68,7 +68,8 @@ inline SyntheticRows synthetic_rows(const SyntheticTest& t) {
 }
 
 /// CSV text with the given header and unit factors (value in file = SI value / factor).
-inline std::string synthetic_csv(const SyntheticRows& rows, const std::string& header = "Time (s),Extension (mm),Load (N)",
+inline std::string synthetic_csv(const SyntheticRows& rows,
+                                 const std::string& header = "Time (s),Extension (mm),Load (N)",
                                  double length_factor = 1e-3, double force_factor = 1.0,
                                  char separator = ',') {
   std::string text = header + "\n";

@@ -12,6 +12,10 @@ if(TARGET stemsim_app AND TARGET stemsim)
   target_compile_definitions(plastic_sim_tests PRIVATE
     STEMSIM_SOURCE_DIR="${STEMSIM_SOURCE_DIR}"
     STEMSIM_BINARY="$<TARGET_FILE:stemsim>")
+  if(STEMSIM_SANITIZE)
+    # Shorter runs under the sanitizers (Debug + ASan is about 35x slower than Release).
+    target_compile_definitions(plastic_sim_tests PRIVATE PLASTIC_TESTS_SANITIZED=1)
+  endif()
   add_dependencies(plastic_sim_tests stemsim)
   gtest_discover_tests(plastic_sim_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 
 #include "plastic_fixture.hpp"

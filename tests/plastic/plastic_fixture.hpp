@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers of the plastic-law system tests (physics.md §2): scenario files, the
 // plate-press load cell, and the contact laws compiled from the scenario (src/contact/).
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -12,6 +13,14 @@
 #include "sim/simulation.hpp"
 
 namespace stemsim::test {
+
+/// Built with STEMSIM_SANITIZE: the long plate runs are shortened (fewer cycles, larger mass
+/// scaling); the precision checks they would lose are made in the normal build.
+#ifdef PLASTIC_TESTS_SANITIZED
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
 
 inline std::filesystem::path source_path(const std::string& relative) {
   return std::filesystem::path(STEMSIM_SOURCE_DIR) / relative;
@@ -50,6 +59,44 @@ inline PlateSample plate_sample(const Simulation& sim) {
   s.force = sim.link_loads().at(0).force.z();
   return s;
 }
+
+/// Where an unloading branch of the plate force returns to 0 (m of gap reduction), measured
+/// from the branch itself: F^(1/n_u) is linear in Delta on the law's unloading branch
+/// (physics.md §2, f_u ~ (d - d_p)^n_u with d = Delta / 2), so a straight-line fit of
+/// F^(1/n_u) over the samples with F between 5% and 40% of the branch's peak, extrapolated to
+/// F = 0, gives the gap reduction 2 d_p at which the elastic force vanishes.
+/// Why not the first sample with F = 0: the contact damping c v (c = 2 zeta sqrt(k_t m) on the
+/// tangent stiffness) pulls the force down while the plate opens, and near d_p the elastic part
+/// falls like (d - d_p)^n_u but the damping only like (d - d_p)^(1/2), so the clamp "never
+/// attractive" zeroes the force some 10-25 um of gap early at 5 mm/s, mass scaling 100.
+/// In the fit range the damping is below 4% of the force.
+class UnloadingZero {
+ public:
+  explicit UnloadingZero(double unload_exponent) : n_u_(unload_exponent) {}
+  /// One sample on the opening branch whose peak force is `peak` (N).
+  void add(double gap_reduction, double force, double peak) {
+    if (force < 0.05 * peak || force > 0.4 * peak) return;
+    const double y = std::pow(force, 1.0 / n_u_);
+    ++n_;
+    sx_ += gap_reduction;
+    sy_ += y;
+    sxx_ += gap_reduction * gap_reduction;
+    sxy_ += gap_reduction * y;
+  }
+  int samples() const { return n_; }
+  /// The extrapolated gap reduction at F = 0 (m); -1 without samples.
+  double zero() const {
+    if (n_ < 2) return -1.0;
+    const double slope = (n_ * sxy_ - sx_ * sy_) / (n_ * sxx_ - sx_ * sx_);
+    const double intercept = (sy_ - slope * sx_) / n_;
+    return -intercept / slope;
+  }
+
+ private:
+  double n_u_;
+  int n_ = 0;
+  double sx_ = 0.0, sy_ = 0.0, sxx_ = 0.0, sxy_ = 0.0;
+};
 
 /// Sum of the contact, joint and body forces on the segments of one stem (N), as computed
 /// for the current state.

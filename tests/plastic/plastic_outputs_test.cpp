@@ -48,13 +48,15 @@ class PlasticOutputs : public ::testing::Test {
     fs::remove_all(out_);
     // One crush of the shipped scenario to a gap reduction of 1.8 mm: d_max = 0.9 mm per
     // contact, past the crack deformation (0.8 mm). Faster plate, no gravity, 5 segments.
-    scenario_ = test::load_scenario(
-        "machines/plate-press/single-stem-plate.yaml",
-        {"simulation.gravity.2=0", "stems.0.segments=5", "output.vtk=true",
-         "motion.0.profile.velocity=-0.02", "motion.0.profile.amplitudes.0=0.0018",
-         "simulation.duration=0.18", "output.every=0.01",
-         "materials.wheat.contact.steel.loading.curve.k_d=5.0e7",
-         "materials.wheat.contact.wheat.loading.curve.k_d=5.0e7"});
+    std::vector<std::string> overrides = {
+        "simulation.gravity.2=0", "stems.0.segments=5", "output.vtk=true",
+        "motion.0.profile.velocity=-0.02", "motion.0.profile.amplitudes.0=0.0018",
+        "simulation.duration=0.18", "output.every=0.01",
+        "materials.wheat.contact.steel.loading.curve.k_d=5.0e7",
+        "materials.wheat.contact.wheat.loading.curve.k_d=5.0e7"};
+    // Sanitized build: 100x the mass scaling, 10x the time step.
+    if (test::kSanitized) overrides.push_back("simulation.mass_scaling=10000");
+    scenario_ = test::load_scenario("machines/plate-press/single-stem-plate.yaml", overrides);
     RunOptions options;
     options.out_dir = out_;
     options.quiet = true;
@@ -138,7 +140,7 @@ TEST_F(PlasticOutputs, SummaryReportsDamagedFractionAndPlasticWork) {
   const PlasticLaw law = test::scenario_law(scenario_, "wheat", "steel");
   const double area = 2.0 * 0.05 * law.curves(false).plastic_work(0.9e-3);
   EXPECT_GT(summary["plastic_work"].get<double>(), 0.0);
-  EXPECT_NEAR(summary["plastic_work"].get<double>() / area, 1.0, 0.05);
+  EXPECT_NEAR(summary["plastic_work"].get<double>() / area, 1.0, test::kSanitized ? 0.1 : 0.05);
 }
 
 }  // namespace

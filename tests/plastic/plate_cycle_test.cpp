@@ -24,7 +24,8 @@ struct CycleEnd {
   double dissipated_plastic = 0.0;  // J, state.energy.dissipated_plastic
   double dissipated_damping = 0.0;  // J
   double plate_work = 0.0;        // J, integral of F dDelta from the load cell
-  double residual_gap = -1.0;     // m, gap reduction where the force returned to 0
+  double residual_gap = -1.0;     // m, unloading branch extrapolated to F = 0 (UnloadingZero)
+  double first_zero = -1.0;       // m, gap reduction of the first sample with F = 0 on unloading
 };
 
 struct CycleRun {
@@ -48,6 +49,8 @@ CycleRun run_cycles(const Scenario& sc, const PlasticLaw& law) {
   PlateSample last = test::plate_sample(sim);
   double work = 0.0;   // J
   CycleEnd current;
+  test::UnloadingZero unloading(law.curves(false).unload_exponent());
+  double cycle_peak = 0.0;  // N, simulated
   std::size_t cycle = 0;
   while (cycle < cycle_end_time.size() && sim.state().time < sc.simulation.duration) {
     sim.step();
@@ -62,9 +65,11 @@ CycleRun run_cycles(const Scenario& sc, const PlasticLaw& law) {
       run.error[static_cast<int>(branch)].push_back(s.force - expected);
     }
     run.peak = std::max(run.peak, expected);
+    cycle_peak = std::max(cycle_peak, s.force);
+    if (branch == Branch::Unloading) unloading.add(s.gap_reduction, s.force, cycle_peak);
     if (branch == Branch::Unloading && last.force > 0.0 && s.force <= 0.0 &&
-        current.residual_gap < 0.0) {
-      current.residual_gap = s.gap_reduction;
+        current.first_zero < 0.0) {
+      current.first_zero = s.gap_reduction;
     }
     d_max = std::max(d_max, d);
     work += 0.5 * (s.force + last.force) * (s.gap_reduction - last.gap_reduction);
@@ -74,8 +79,11 @@ CycleRun run_cycles(const Scenario& sc, const PlasticLaw& law) {
       current.dissipated_plastic = sim.state().energy.dissipated_plastic;
       current.dissipated_damping = sim.state().energy.dissipated_damping;
       current.plate_work = work;
+      current.residual_gap = unloading.zero();
       run.cycles.push_back(current);
       current = CycleEnd{};
+      unloading = test::UnloadingZero(law.curves(false).unload_exponent());
+      cycle_peak = 0.0;
       ++cycle;
     }
   }
@@ -102,6 +110,8 @@ class PlateCycles : public ::testing::TestWithParam<const char*> {
     if (it == cache.end()) {
       Result r;
       r.scenario = scenario_named(name);
+      // Sanitized build: the first load-unload cycle only (2 A_1 / |v| = 0.16 s).
+      if (test::kSanitized) r.scenario.simulation.duration = 0.16;
       r.law = std::make_unique<PlasticLaw>(test::scenario_law(r.scenario, "wheat", "steel"));
       r.run = run_cycles(r.scenario, *r.law);
       it = cache.emplace(name, std::move(r)).first;
@@ -123,11 +133,18 @@ class PlateCycles : public ::testing::TestWithParam<const char*> {
   }
 };
 
+void skip_table_form_when_sanitized(const std::string& form) {
+  if (test::kSanitized && form == "table") GTEST_SKIP() << "long run; checked in the normal build";
+}
+
 TEST_P(PlateCycles, PlateForceFollowsTheLawOnLoadingUnloadingAndReloading) {
+  skip_table_form_when_sanitized(GetParam());
+  if (::testing::Test::IsSkipped()) return;
   const Result& r = result(GetParam());
   ASSERT_GT(r.run.peak, 10.0);  // N: the strokes reach the plateau (f_y L = 30 N)
   const char* names[3] = {"loading", "unloading", "reloading"};
   for (int b = 0; b < 3; ++b) {
+    if (test::kSanitized && b == static_cast<int>(Branch::Reloading)) continue;  // one cycle
     ASSERT_GT(r.run.error[b].size(), 100u) << names[b];
     const double relative = rms(r.run.error[b]) / r.run.peak;
     std::printf("[measured] %s %s: RMS error %.3f%% of peak %.3f N (%zu samples)\n", GetParam(),
@@ -137,22 +154,34 @@ TEST_P(PlateCycles, PlateForceFollowsTheLawOnLoadingUnloadingAndReloading) {
 }
 
 TEST_P(PlateCycles, ResidualGapAfterUnloadingIsTwiceTheResidualDeformation) {
+  skip_table_form_when_sanitized(GetParam());
+  if (::testing::Test::IsSkipped()) return;
   const Result& r = result(GetParam());
-  ASSERT_EQ(r.run.cycles.size(), r.scenario.motion[0].profile.amplitudes.size());
+  ASSERT_EQ(r.run.cycles.size(),
+            test::kSanitized ? 1u : r.scenario.motion[0].profile.amplitudes.size());
   for (std::size_t c = 0; c < r.run.cycles.size(); ++c) {
     const CycleEnd& e = r.run.cycles[c];
     const double d_p = r.law->curves(false).residual(e.d_max);
     ASSERT_GT(d_p, 0.0);
-    ASSERT_GT(e.residual_gap, 0.0) << "cycle " << c << ": the force never returned to 0";
-    std::printf("[measured] %s cycle %zu: residual gap %.4g mm vs 2 d_p %.4g mm (%+.3f%%)\n",
+    ASSERT_GT(e.residual_gap, 0.0) << "cycle " << c << ": no unloading branch";
+    ASSERT_GT(e.first_zero, 0.0) << "cycle " << c << ": the force never returned to 0";
+    std::printf("[measured] %s cycle %zu: residual gap %.4g mm vs 2 d_p %.4g mm (%+.3f%%); "
+                "first zero-force sample at %.4g mm (%+.2f%%, contact damping)\n",
                 GetParam(), c, 1e3 * e.residual_gap, 2e3 * d_p,
-                100.0 * (e.residual_gap / (2.0 * d_p) - 1.0));
+                100.0 * (e.residual_gap / (2.0 * d_p) - 1.0), 1e3 * e.first_zero,
+                100.0 * (e.first_zero / (2.0 * d_p) - 1.0));
     EXPECT_NEAR(e.residual_gap / (2.0 * d_p), 1.0, 0.02) << "cycle " << c;
+    // The damped force reaches 0 a little before 2 d_p (UnloadingZero), never after it.
+    EXPECT_GT(e.first_zero, 2.0 * d_p * (1.0 - 0.005)) << "cycle " << c;
+    EXPECT_LT(e.first_zero, 2.0 * d_p + 40e-6) << "cycle " << c;
   }
 }
 
 TEST_P(PlateCycles, DissipatedEnergyEqualsTheHysteresisAreaOfTheLaw) {
+  skip_table_form_when_sanitized(GetParam());
+  if (::testing::Test::IsSkipped()) return;
   const Result& r = result(GetParam());
+  ASSERT_FALSE(r.run.cycles.empty());
   const double L = r.scenario.stems[0].length.nominal();
   for (std::size_t c = 0; c < r.run.cycles.size(); ++c) {
     const CycleEnd& e = r.run.cycles[c];

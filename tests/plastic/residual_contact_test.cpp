@@ -24,7 +24,8 @@ class ResidualContact : public ::testing::Test {
     State crushed;        // state after crushing and lifting the plate
     std::vector<double> residual;  // m, sim.residual_deformation per station at the end
     double peak_gap_reduction = 0.0;  // m
-    double contact_end_gap_reduction = -1.0;  // m, where the plate force returned to 0
+    double contact_end_gap_reduction = -1.0;  // m, first sample with plate force 0
+    double residual_gap = -1.0;  // m, unloading branch extrapolated to 0 (UnloadingZero)
   };
 
   static const Crushed& crushed() {
@@ -32,22 +33,30 @@ class ResidualContact : public ::testing::Test {
       Crushed r;
       // k_d acts only past d_touch (1.25 mm per contact; this stroke reaches 0.6 mm): lowered
       // so that it does not set the time step.
-      r.scenario = test::load_scenario("tests/plastic/data/crush-two-stems.yaml",
-                                       {"materials.wheat.contact.steel.loading.curve.k_d=5.0e7",
-                                        "materials.wheat.contact.wheat.loading.curve.k_d=5.0e7"});
+      std::vector<std::string> overrides = {
+          "materials.wheat.contact.steel.loading.curve.k_d=5.0e7",
+          "materials.wheat.contact.wheat.loading.curve.k_d=5.0e7"};
+      // Sanitized build: 100x the mass scaling, 10x the time step (less quasi-static).
+      if (test::kSanitized) overrides.push_back("simulation.mass_scaling=10000");
+      r.scenario = test::load_scenario("tests/plastic/data/crush-two-stems.yaml", overrides);
       r.built = build_scenario(r.scenario);
       Simulation sim(r.built.model, r.built.state);
-      double last_force = 0.0;
+      double last_force = 0.0, peak = 0.0;
+      test::UnloadingZero unloading(
+          test::scenario_law(r.scenario, "wheat", "steel").curves(false).unload_exponent());
       while (sim.state().time < r.scenario.simulation.duration) {
         sim.step();
         const test::PlateSample s = test::plate_sample(sim);
         r.peak_gap_reduction = std::max(r.peak_gap_reduction, s.gap_reduction);
+        peak = std::max(peak, s.force);
+        if (s.closing_speed < 0.0) unloading.add(s.gap_reduction, s.force, peak);
         if (s.closing_speed < 0.0 && last_force > 0.0 && s.force <= 0.0 &&
             r.contact_end_gap_reduction < 0.0) {
           r.contact_end_gap_reduction = s.gap_reduction;
         }
         last_force = s.force;
       }
+      r.residual_gap = unloading.zero();
       r.crushed = sim.state();
       for (int st = 0; st < sim.model().station_count(); ++st) {
         r.residual.push_back(sim.residual_deformation(st));
@@ -91,9 +100,14 @@ TEST_F(ResidualContact, CrushedStemKeepsItsLargestAndResidualDeformation) {
     EXPECT_NEAR(c.residual[st] / d_p, 1.0, 0.02) << "station " << st;
     EXPECT_EQ(c.crushed.damaged[st], 0) << "0.6 mm stays below the crack deformation 0.8 mm";
   }
-  // The plate contact has ended (the force returned to 0 at a gap reduction of 2 d_p), the
-  // plate is 10 mm away, and the history stays.
-  EXPECT_NEAR(c.contact_end_gap_reduction / (2.0 * d_p), 1.0, 0.02);
+  // The plate contact has ended (the unloading branch returns to 0 at a gap reduction of
+  // 2 d_p; the damped force a few um earlier, see UnloadingZero), the plate is 10 mm away,
+  // and the history stays.
+  EXPECT_NEAR(c.residual_gap / (2.0 * d_p), 1.0, test::kSanitized ? 0.05 : 0.02);
+  if (!test::kSanitized) {
+    EXPECT_GT(c.contact_end_gap_reduction, 2.0 * d_p * (1.0 - 0.005));
+    EXPECT_LT(c.contact_end_gap_reduction, 2.0 * d_p + 40e-6);
+  }
   EXPECT_GT(c.crushed.machine_position[0], 5e-3);
   const auto [b0, b1] = test::stem_stations(*c.built.model, 1);
   for (int st = b0; st < b1; ++st) EXPECT_EQ(c.crushed.d_max[st], 0.0) << "stem 1 untouched";

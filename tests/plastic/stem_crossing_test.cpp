@@ -11,8 +11,10 @@
 //   F(phi) = integral over |s| <= L/2 of f_v(delta(s) / 2) h / sqrt(h^2 + s^2 sin^2 phi) ds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 
 #include "plastic_fixture.hpp"

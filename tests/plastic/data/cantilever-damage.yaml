@@ -3,7 +3,8 @@
 # joint between segments 1 and 2) past the crack deformation, then runs the cantilever
 # through that damaged joint. The stem–stem law has its own damaged curve set (physics.md §2).
 # Global damping 1.2 omega_1 of the intact cantilever (omega_1 = 1.8751^2 sqrt(EI / (rho A L^4))
-# = 2.76e3 rad/s): the intact mode at damping ratio 0.6, the softer damaged one near critical.
+# = 2.76e3 rad/s): the intact mode at damping ratio 0.6, the softer damaged one near critical;
+# both settle to well below 1e-3 of their deflection within the 6 ms run.
 name: cantilever-damage
 materials:
   wheat:
@@ -43,7 +44,7 @@ stems:
     segments: 4
     placement: {type: line, start: [0.01, 0.5, 0], direction: [0, 1, 0]}
 simulation:
-  duration: 0.015
+  duration: 0.006
   time_step: auto
   gravity: [0, 0, 0]
   global_damping: 3300
