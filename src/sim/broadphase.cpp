@@ -48,6 +48,9 @@ class StemPairFilter : public btOverlapFilterCallback {
 struct Broadphase::Bullet {
   explicit Bullet(const Model& model) : dispatcher(&configuration), filter(model) {
     broadphase.getOverlappingPairCache()->setOverlapFilterCallback(&filter);
+    // Collide the trees once in calculateOverlappingPairs instead of once per setAabb:
+    // the same pairs, about 3x cheaper per rebuild on a 20k-segment bed (bench/README.md).
+    broadphase.m_deferedcollide = true;
     dispatcher.setDispatcherFlags(0);  // no relative contact-breaking threshold
   }
   btDefaultCollisionConfiguration configuration;
