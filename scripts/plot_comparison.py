@@ -87,7 +87,8 @@ def svg_plot(curves, force_max, title):
         out.append(f'<polyline points="{points}" fill="none" stroke="{colour}" '
                    'stroke-width="1.8"/>')
         clipped = max(y) > y_max
-        label = name + (f" (peak {max(y):.0f} N, clipped)" if clipped else f" (peak {max(y):.1f} N)")
+        peak = f" (peak {max(y):.0f} N, clipped)" if clipped else f" (peak {max(y):.1f} N)"
+        label = name + peak
         ly = top + 20 + 22 * k
         out.append(f'<line x1="{left + pw + 12}" y1="{ly}" x2="{left + pw + 36}" y2="{ly}" '
                    f'stroke="{colour}" stroke-width="3"/>')

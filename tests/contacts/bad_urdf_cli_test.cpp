@@ -28,7 +28,8 @@ BadInput run_bad(const std::string& scenario) {
 }
 
 void expect_mentions(const std::string& text, const std::vector<std::string>& parts) {
-  for (const std::string& p : parts) EXPECT_NE(text.find(p), std::string::npos) << p << " in: " << text;
+  for (const std::string& p : parts)
+    EXPECT_NE(text.find(p), std::string::npos) << p << " in: " << text;
 }
 
 TEST(BadUrdfCli, MalformedXmlNamesTheUrdfLineElementAndParserReason) {

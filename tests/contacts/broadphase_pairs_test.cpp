@@ -3,6 +3,8 @@
 // skin (no rebuild) and beyond it (rebuild).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <iostream>
 #include <random>
 #include <set>
@@ -48,30 +50,34 @@ BuiltScenario random_bed() {
 
 using PairSet = std::set<std::pair<int, int>>;
 
-/// Capsule AABB of a segment: its axis end points grown by the radius (no skin).
-std::pair<Vec3, Vec3> capsule_aabb(const Model& m, const State& s, int i) {
-  const Vec3 half = s.orientation[i] * Vec3(m.segments.half_length[i], 0, 0);
-  const Vec3 e0 = s.position[i] - half, e1 = s.position[i] + half;
-  const Vec3 r = Vec3::Constant(m.segments.radius[i]);
-  return {e0.cwiseMin(e1) - r, e0.cwiseMax(e1) + r};
-}
-
-/// All pairs of segments whose capsule AABBs overlap, neighbours of one stem excluded.
+/// All pairs of segments whose capsule AABBs (axis end points grown by the radius, no skin)
+/// overlap, neighbours of one stem excluded. Plain arrays: this also runs under the sanitizers.
 PairSet brute_force_pairs(const Model& m, const State& s) {
   const int n = static_cast<int>(m.segments.size());
-  std::vector<std::pair<Vec3, Vec3>> box(n);
-  for (int i = 0; i < n; ++i) box[i] = capsule_aabb(m, s, i);
+  std::vector<std::array<double, 6>> box(n);  // m: lo x, y, z, hi x, y, z
+  for (int i = 0; i < n; ++i) {
+    const Vec3 half = s.orientation[i] * Vec3(m.segments.half_length[i], 0, 0);
+    const Vec3 e0 = s.position[i] - half, e1 = s.position[i] + half;
+    const double r = m.segments.radius[i];
+    for (int k = 0; k < 3; ++k) {
+      box[i][k] = std::min(e0[k], e1[k]) - r;
+      box[i][k + 3] = std::max(e0[k], e1[k]) + r;
+    }
+  }
   PairSet out;
   for (int i = 0; i < n; ++i) {
+    const auto& bi = box[i];
     for (int j = i + 1; j < n; ++j) {
+      const auto& bj = box[j];
+      if (bi[0] > bj[3] || bj[0] > bi[3] || bi[1] > bj[4] || bj[1] > bi[4] || bi[2] > bj[5] ||
+          bj[2] > bi[5]) {
+        continue;
+      }
       if (m.segments.stem[i] == m.segments.stem[j] &&
           std::abs(m.segments.index_in_stem[i] - m.segments.index_in_stem[j]) <= 1) {
         continue;
       }
-      if ((box[i].first.array() <= box[j].second.array()).all() &&
-          (box[j].first.array() <= box[i].second.array()).all()) {
-        out.insert({i, j});
-      }
+      out.insert({i, j});
     }
   }
   return out;
@@ -100,20 +106,24 @@ Quat random_rotation(std::mt19937_64& rng, double max_angle) {
 Vec3 random_in_ball(std::mt19937_64& rng, double radius) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Vec3 v;
-  do v = Vec3(u(rng), u(rng), u(rng)); while (v.squaredNorm() > 1.0);
+  do v = Vec3(u(rng), u(rng), u(rng));
+  while (v.squaredNorm() > 1.0);
   return radius * v;
 }
 
 class BroadphasePairs : public ::testing::Test {
  protected:
-  void SetUp() override {
-    built_ = random_bed();
-    ASSERT_GE(built_.model->segments.size(), 2000u);
-    skin_ = 0.5 * 0.5 * kDiameter;  // m, as the contact stage uses: half the smallest radius
+  static void SetUpTestSuite() { bed_ = new BuiltScenario(random_bed()); }  // built once
+  static void TearDownTestSuite() {
+    delete bed_;
+    bed_ = nullptr;
   }
-  BuiltScenario built_;
-  double skin_ = 0.0;
+  void SetUp() override { ASSERT_GE(bed_->model->segments.size(), 2000u); }
+  static BuiltScenario* bed_;
+  BuiltScenario& built_ = *bed_;
+  const double skin_ = 0.5 * 0.5 * kDiameter;  // m, as the contact stage: half the smallest radius
 };
+BuiltScenario* BroadphasePairs::bed_ = nullptr;
 
 TEST_F(BroadphasePairs, ContainsEveryBruteForceAabbPairOnARandomBed) {
   const Model& m = *built_.model;
@@ -134,9 +144,9 @@ TEST_F(BroadphasePairs, ContainsEveryBruteForceAabbPairOnARandomBed) {
       ASSERT_TRUE(pairs[k - 1].a < pairs[k].a ||
                   (pairs[k - 1].a == pairs[k].a && pairs[k - 1].b < pairs[k].b));
     }
-    const bool neighbours = m.segments.stem[pairs[k].a] == m.segments.stem[pairs[k].b] &&
-                            std::abs(m.segments.index_in_stem[pairs[k].a] -
-                                     m.segments.index_in_stem[pairs[k].b]) <= 1;
+    const bool neighbours =
+        m.segments.stem[pairs[k].a] == m.segments.stem[pairs[k].b] &&
+        std::abs(m.segments.index_in_stem[pairs[k].a] - m.segments.index_in_stem[pairs[k].b]) <= 1;
     ASSERT_FALSE(neighbours) << pairs[k].a << "-" << pairs[k].b;
   }
   EXPECT_TRUE(bp.link_pairs().empty());

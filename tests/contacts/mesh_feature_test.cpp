@@ -45,7 +45,9 @@ void expect_features_like_face(const std::string& law) {
   }
 }
 
-TEST(MeshFeatures, LinearLawEdgeAndVertexGiveTheFaceForce) { expect_features_like_face(kLinearLaw); }
+TEST(MeshFeatures, LinearLawEdgeAndVertexGiveTheFaceForce) {
+  expect_features_like_face(kLinearLaw);
+}
 
 TEST(MeshFeatures, PlasticLawEdgeAndVertexGiveTheFaceForce) {
   expect_features_like_face(kPlasticLaw);

@@ -54,13 +54,14 @@ double analytic_linear_force(const Pose& p) {
 void expect_same_on_coarse_and_fine(const std::string& law, double (*analytic)(const Pose&)) {
   for (const Pose& p : kPoses) {
     SCOPED_TRACE(p.name);
-    const PlateContact coarse = plate_contact(law, 1, 1, p.centre, p.direction);      // 2
-    const PlateContact fine = plate_contact(law, 40, 25, p.centre, p.direction);      // 2000
+    const PlateContact coarse = plate_contact(law, 1, 1, p.centre, p.direction);  // 2
+    const PlateContact fine = plate_contact(law, 40, 25, p.centre, p.direction);  // 2000
     const double f_coarse = -coarse.on_plate.z(), f_fine = -fine.on_plate.z();
     const double expected = analytic(p);
     std::cout << "  [" << p.name << "] F(2 triangles) = " << f_coarse
-              << " N, F(2000 triangles) = " << f_fine << " N, ratio - 1 = "
-              << f_fine / f_coarse - 1.0 << ", analytic " << expected << " N\n";
+              << " N, F(2000 triangles) = " << f_fine
+              << " N, ratio - 1 = " << f_fine / f_coarse - 1.0 << ", analytic " << expected
+              << " N\n";
     ASSERT_GT(f_coarse, 0.0);
     EXPECT_NEAR(f_fine / f_coarse, 1.0, 0.005);
     EXPECT_NEAR(f_coarse, expected, 1e-9 * expected);

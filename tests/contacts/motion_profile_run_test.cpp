@@ -33,7 +33,7 @@ const Analytic kRamp = {[](double t) { return kRampVelocity * t; },
 // Slider-crank from top dead centre: x(theta) = r cos theta + sqrt(l^2 - r^2 sin^2 theta),
 // position = x(theta) - (r + l), theta = 2 pi rpm / 60 t (data/crank-motion.yaml).
 constexpr double kCrankRadius = 0.001, kRod = 0.003, kRpm = 600;  // m, m, rev/min
-constexpr double kOmega = 2.0 * std::numbers::pi * kRpm / 60.0;    // rad/s
+constexpr double kOmega = 2.0 * std::numbers::pi * kRpm / 60.0;   // rad/s
 const Analytic kCrank = {
     [](double t) {
       const double th = kOmega * t, r = kCrankRadius, l = kRod;
@@ -72,7 +72,8 @@ void expect_link_poses(const std::string& scenario, const Analytic& analytic, do
   Simulation sim(built.model, std::move(built.state));
   const MachineModel& machine = *sim.model().machine;
   const int link = machine.description.find_link("top_plate");
-  const int steps = kSanitized ? 500 : static_cast<int>(sc.simulation.duration / sim.model().time_step);
+  const int steps =
+      kSanitized ? 500 : static_cast<int>(sc.simulation.duration / sim.model().time_step);
   for (int k = 0; k <= steps; ++k) {
     const double t = sim.state().time;
     const Eigen::Isometry3d& pose = sim.link_poses().at(link);

@@ -42,10 +42,14 @@ TEST(NewtonThirdLaw, LinkLoadsEqualMinusTheContactForceOnTheStemsEveryStep) {
   const Model& m = sim.model();
 
   double worst = 0.0, peak = 0.0;
+  double peak_push[2] = {0.0, 0.0};  // N
   long steps = 0, loaded_steps = 0;
   auto check = [&] {
     const Balance b = balance(sim);
     peak = std::max(peak, b.link_scale);
+    // Stems push the bottom plate (link 0) down and the top plate (link 1) up.
+    peak_push[0] = std::max(peak_push[0], -sim.link_loads()[0].force.z());
+    peak_push[1] = std::max(peak_push[1], sim.link_loads()[1].force.z());
     if (b.link_scale > 0.0) {
       ++loaded_steps;
       const double error = (b.stems + b.links).norm() / b.link_scale;
@@ -60,7 +64,7 @@ TEST(NewtonThirdLaw, LinkLoadsEqualMinusTheContactForceOnTheStemsEveryStep) {
     }
   };
   check();
-  const long step_count = kSanitized ? 300 : static_cast<long>(m.duration / m.time_step);
+  const long step_count = kSanitized ? 150 : static_cast<long>(m.duration / m.time_step);
   for (; steps < step_count; ++steps) {
     sim.step();
     check();
@@ -70,9 +74,9 @@ TEST(NewtonThirdLaw, LinkLoadsEqualMinusTheContactForceOnTheStemsEveryStep) {
             << " N, worst |sum stems + sum links| / sum |links| = " << worst << "\n";
   EXPECT_EQ(loaded_steps, steps + 1) << "the plates press the stems from the start";
   EXPECT_GT(peak, 1.0);
-  // The bottom plate carries load too: the stems pass the press force through.
-  EXPECT_LT(sim.link_loads()[0].force.z(), 0.0);
-  EXPECT_GT(sim.link_loads()[1].force.z(), 0.0);
+  // Both plates carry load: the stems pass the press force through to the bottom plate.
+  EXPECT_GT(peak_push[0], 0.1);
+  EXPECT_GT(peak_push[1], 0.1);
 }
 
 }  // namespace

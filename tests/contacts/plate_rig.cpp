@@ -29,7 +29,8 @@ constexpr const char* kUrdf = R"(<?xml version="1.0"?>
 )";
 
 std::string scenario_yaml(const std::string& law, const Vec3& start, const Vec3& direction) {
-  return fmt::format(R"(name: plate-contact
+  return fmt::format(
+      R"(name: plate-contact
 machine: flat-plate.urdf
 motion:
   - joint: plate_mount
@@ -45,18 +46,17 @@ stems:
     outer_diameter: {diameter}
     wall_thickness: 0.0005
     segments: 1
-    placement: {{type: line, start: [{sx:.17g}, {sy:.17g}, {sz:.17g}], direction: [{dx:.17g}, {dy:.17g}, {dz:.17g}]}}
+    placement: {{type: line, start: [{sx:.17g}, {sy:.17g}, {sz:.17g}],
+                direction: [{dx:.17g}, {dy:.17g}, {dz:.17g}]}}
 simulation:
   duration: 0.001
   gravity: [0, 0, 0]
 output:
   vtk: false
 )",
-                     fmt::arg("law", law), fmt::arg("length", kStemLength),
-                     fmt::arg("diameter", kStemDiameter), fmt::arg("sx", start.x()),
-                     fmt::arg("sy", start.y()), fmt::arg("sz", start.z()),
-                     fmt::arg("dx", direction.x()), fmt::arg("dy", direction.y()),
-                     fmt::arg("dz", direction.z()));
+      fmt::arg("law", law), fmt::arg("length", kStemLength), fmt::arg("diameter", kStemDiameter),
+      fmt::arg("sx", start.x()), fmt::arg("sy", start.y()), fmt::arg("sz", start.z()),
+      fmt::arg("dx", direction.x()), fmt::arg("dy", direction.y()), fmt::arg("dz", direction.z()));
 }
 
 }  // namespace
@@ -70,9 +70,9 @@ PlateContact plate_contact(const std::string& law, int nx, int ny, const Vec3& c
   write_text(dir / "scenario.yaml", scenario_yaml(law, start, direction));
   const Scenario sc = read_scenario(dir / "scenario.yaml");
   BuiltScenario built = build_scenario(sc);
-  EXPECT_EQ(built.model->machine->link_mesh[built.model->machine->moving_links.at(0)]
-                ->triangle_count(),
-            2 * nx * ny);
+  EXPECT_EQ(
+      built.model->machine->link_mesh[built.model->machine->moving_links.at(0)]->triangle_count(),
+      2 * nx * ny);
   // The constructor evaluates the forces at t = 0, at rest: no damping, no friction.
   Simulation sim(built.model, std::move(built.state));
   PlateContact out;

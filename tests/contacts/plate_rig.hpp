@@ -14,7 +14,7 @@ constexpr double kPlateSize = 0.1;        // m, square
 
 /// Contact blocks (interface.md) used by the plate tests.
 inline const std::string kLinearLaw = "{model: linear, k: 2.0e5}";  // N/m
-constexpr double kLinearK = 2.0e5;                                    // N/m
+constexpr double kLinearK = 2.0e5;                                  // N/m
 /// Plastic law with a straight virgin table: f = kPlasticKe d (N/m), elastic below 1 mm.
 inline const std::string kPlasticLaw =
     "{model: plastic, loading: {table: {deformation: [0, 1.0e-3], force_per_length: [0, 9000]}}}";

@@ -15,9 +15,8 @@ namespace fs = std::filesystem;
 
 ScratchDir::ScratchDir(const std::string& name) {
   static std::atomic<int> counter{0};
-  path_ = fs::temp_directory_path() /
-          ("stemsim-ctests-" + name + "-" + std::to_string(::getpid()) + "-" +
-           std::to_string(counter++));
+  path_ = fs::temp_directory_path() / ("stemsim-ctests-" + name + "-" + std::to_string(::getpid()) +
+                                       "-" + std::to_string(counter++));
   fs::remove_all(path_);
   fs::create_directories(path_);
 }
@@ -63,7 +62,8 @@ CsvTable read_csv(const fs::path& file) {
     if (line.empty()) continue;
     std::vector<double> row;
     std::istringstream r(line);
-    for (std::string cell; std::getline(r, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
+    for (std::string cell; std::getline(r, cell, ',');)
+      row.push_back(std::strtod(cell.c_str(), nullptr));
     EXPECT_EQ(row.size(), t.header.size()) << file << ": " << line;
     t.rows.push_back(std::move(row));
   }

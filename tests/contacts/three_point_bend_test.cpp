@@ -13,10 +13,10 @@
 namespace stemsim::test {
 namespace {
 
-constexpr double kSpan = 0.08;              // m, machines/README.md
-constexpr double kOuterRadius = 1.75e-3;    // m
-constexpr double kWall = 0.5e-3;            // m
-constexpr double kYoungs = 5.0e9;           // Pa
+constexpr double kSpan = 0.08;            // m, machines/README.md
+constexpr double kOuterRadius = 1.75e-3;  // m
+constexpr double kWall = 0.5e-3;          // m
+constexpr double kYoungs = 5.0e9;         // Pa
 
 double beam_stiffness() {  // N/m, 48 E I / L^3 with I = pi/4 (R^4 - Ri^4)
   const double ri = kOuterRadius - kWall;
@@ -41,7 +41,9 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 TEST(ThreePointBend, NoseForceSlopeIs48EIOverLCubed) {
   ScratchDir out("three-point-bend");
   std::vector<std::string> overrides = {"output.vtk=false"};
-  if (kSanitized) overrides.push_back("simulation.duration=0.5");  // 0.5 mm of travel
+  // Under the sanitizers (~100x slower) only the first 0.02 mm: too short for the slope.
+  if (kSanitized)
+    overrides.insert(overrides.end(), {"simulation.duration=0.02", "output.every=0.002"});
   const Scenario sc =
       read_scenario(source_dir() / "machines/three-point-bend/three-point-bend.yaml", overrides);
   RunOptions options;
@@ -53,7 +55,7 @@ TEST(ThreePointBend, NoseForceSlopeIs48EIOverLCubed) {
   const CsvTable sensors = read_csv(out / "sensors.csv");
   const std::vector<double> position = sensors.column("nose.position");
   const std::vector<double> force = sensors.column("nose.fz");
-  ASSERT_GT(position.size(), 20u);
+  ASSERT_GE(position.size(), 3u);
   // Deflection = -position (the nose moves down); fit past the start-up transient.
   double travel = 0.0;
   for (double p : position) travel = std::max(travel, -p);
@@ -66,11 +68,12 @@ TEST(ThreePointBend, NoseForceSlopeIs48EIOverLCubed) {
   }
   const double measured = slope(x, y), analytic = beam_stiffness();
   std::cout << "  nose travel " << travel * 1e3 << " mm, slope " << measured
-            << " N/m, 48 EI / L^3 = " << analytic << " N/m, ratio - 1 = "
-            << measured / analytic - 1.0 << "\n";
-  EXPECT_NEAR(measured / analytic, 1.0, 0.05);
-  EXPECT_GT(travel, 0.45e-3);
+            << " N/m, 48 EI / L^3 = " << analytic
+            << " N/m, ratio - 1 = " << measured / analytic - 1.0 << "\n";
+  EXPECT_GT(force.back(), 0.0);
   if (!kSanitized) {
+    EXPECT_NEAR(measured / analytic, 1.0, 0.05);
+    EXPECT_GT(travel, 1.4e-3);
     // The scenario's own expectation (peak_force.nose) holds, as `stemsim regress` checks.
     EXPECT_EQ(outcome.exit_code, 0);
     ASSERT_EQ(outcome.summary["expect"].size(), 1u);

@@ -55,7 +55,7 @@ class PlasticOutputs : public ::testing::Test {
         "materials.wheat.contact.steel.loading.curve.k_d=5.0e7",
         "materials.wheat.contact.wheat.loading.curve.k_d=5.0e7"};
     // Sanitized build: 100x the mass scaling, 10x the time step.
-    if (test::kSanitized) overrides.push_back("simulation.mass_scaling=10000");
+    if (test::kSanitized) overrides.push_back("simulation.mass_scaling=1.0e4");
     scenario_ = test::load_scenario("machines/plate-press/single-stem-plate.yaml", overrides);
     RunOptions options;
     options.out_dir = out_;

@@ -42,7 +42,10 @@ CycleRun run_cycles(const Scenario& sc, const PlasticLaw& law) {
   const MotionProfileSpec& profile = sc.motion.at(0).profile;
   std::vector<double> cycle_end_time;
   double t = profile.start_time;
-  for (double a : profile.amplitudes) cycle_end_time.push_back(t += 2.0 * a / std::abs(profile.velocity));
+  for (double a : profile.amplitudes) {
+    t += 2.0 * a / std::abs(profile.velocity);  // s: out to A and back to 0
+    cycle_end_time.push_back(t);
+  }
 
   CycleRun run;
   double d_max = 0.0;  // m, expected history (symmetric: both contacts d = Delta / 2)
@@ -110,31 +113,40 @@ class PlateCycles : public ::testing::TestWithParam<const char*> {
     if (it == cache.end()) {
       Result r;
       r.scenario = scenario_named(name);
-      // Sanitized build: the first load-unload cycle only (2 A_1 / |v| = 0.16 s).
-      if (test::kSanitized) r.scenario.simulation.duration = 0.16;
+      // Sanitized build: the first load-unload cycle only (2 A_1 / |v| = 0.16 s), mass scaling
+      // 10^4 (10x the time step; the mesh queries are ~250x slower under Debug + ASan).
+      if (test::kSanitized) {
+        r.scenario = scenario_named(name, {"simulation.mass_scaling=10000",
+                                           "simulation.duration=0.16"});
+      }
       r.law = std::make_unique<PlasticLaw>(test::scenario_law(r.scenario, "wheat", "steel"));
       r.run = run_cycles(r.scenario, *r.law);
       it = cache.emplace(name, std::move(r)).first;
     }
     return it->second;
   }
-  static Scenario scenario_named(const std::string& name) {
+  static Scenario scenario_named(const std::string& name, std::vector<std::string> extra = {}) {
     if (name == "curve") {
       // The shipped scenario, made quasi-static and cheap: no gravity (mass scaling would scale
       // it by 100), 5 segments, no VTK. k_d only acts past d_touch = 1.25 mm per contact, far
       // beyond these strokes (0.6 mm); lowering it lifts the time step limit it sets.
-      return test::load_scenario(
-          "machines/plate-press/single-stem-plate.yaml",
-          {"simulation.gravity.2=0", "stems.0.segments=5", "output.vtk=false",
-           "materials.wheat.contact.steel.loading.curve.k_d=5.0e7",
-           "materials.wheat.contact.wheat.loading.curve.k_d=5.0e7"});
+      std::vector<std::string> overrides = {
+          "simulation.gravity.2=0", "stems.0.segments=5", "output.vtk=false",
+          "materials.wheat.contact.steel.loading.curve.k_d=5.0e7",
+          "materials.wheat.contact.wheat.loading.curve.k_d=5.0e7"};
+      overrides.insert(overrides.end(), extra.begin(), extra.end());
+      return test::load_scenario("machines/plate-press/single-stem-plate.yaml", overrides);
     }
-    return test::load_scenario("tests/plastic/data/plate-table.yaml");
+    return test::load_scenario("tests/plastic/data/plate-table.yaml", extra);
   }
 };
 
 void skip_table_form_when_sanitized(const std::string& form) {
   if (test::kSanitized && form == "table") GTEST_SKIP() << "long run; checked in the normal build";
+}
+
+void skip_when_sanitized() {
+  if (test::kSanitized) GTEST_SKIP() << "long run; checked in the normal build";
 }
 
 TEST_P(PlateCycles, PlateForceFollowsTheLawOnLoadingUnloadingAndReloading) {
@@ -149,16 +161,17 @@ TEST_P(PlateCycles, PlateForceFollowsTheLawOnLoadingUnloadingAndReloading) {
     const double relative = rms(r.run.error[b]) / r.run.peak;
     std::printf("[measured] %s %s: RMS error %.3f%% of peak %.3f N (%zu samples)\n", GetParam(),
                 names[b], 100.0 * relative, r.run.peak, r.run.error[b].size());
-    EXPECT_LT(relative, 0.02) << names[b];
+    // Sanitized build (mass scaling 10^4, 10x less quasi-static): a memory-checking run with a
+    // loose bound; the 2% is checked in the normal build.
+    EXPECT_LT(relative, test::kSanitized ? 0.10 : 0.02) << names[b];
   }
 }
 
 TEST_P(PlateCycles, ResidualGapAfterUnloadingIsTwiceTheResidualDeformation) {
-  skip_table_form_when_sanitized(GetParam());
+  skip_when_sanitized();
   if (::testing::Test::IsSkipped()) return;
   const Result& r = result(GetParam());
-  ASSERT_EQ(r.run.cycles.size(),
-            test::kSanitized ? 1u : r.scenario.motion[0].profile.amplitudes.size());
+  ASSERT_EQ(r.run.cycles.size(), r.scenario.motion[0].profile.amplitudes.size());
   for (std::size_t c = 0; c < r.run.cycles.size(); ++c) {
     const CycleEnd& e = r.run.cycles[c];
     const double d_p = r.law->curves(false).residual(e.d_max);
@@ -178,7 +191,7 @@ TEST_P(PlateCycles, ResidualGapAfterUnloadingIsTwiceTheResidualDeformation) {
 }
 
 TEST_P(PlateCycles, DissipatedEnergyEqualsTheHysteresisAreaOfTheLaw) {
-  skip_table_form_when_sanitized(GetParam());
+  skip_when_sanitized();
   if (::testing::Test::IsSkipped()) return;
   const Result& r = result(GetParam());
   ASSERT_FALSE(r.run.cycles.empty());

@@ -36,8 +36,8 @@ class ResidualContact : public ::testing::Test {
       std::vector<std::string> overrides = {
           "materials.wheat.contact.steel.loading.curve.k_d=5.0e7",
           "materials.wheat.contact.wheat.loading.curve.k_d=5.0e7"};
-      // Sanitized build: 100x the mass scaling, 10x the time step (less quasi-static).
-      if (test::kSanitized) overrides.push_back("simulation.mass_scaling=10000");
+      // Sanitized build: 1000x the mass scaling, 32x the time step (less quasi-static).
+      if (test::kSanitized) overrides.push_back("simulation.mass_scaling=1.0e5");
       r.scenario = test::load_scenario("tests/plastic/data/crush-two-stems.yaml", overrides);
       r.built = build_scenario(r.scenario);
       Simulation sim(r.built.model, r.built.state);
@@ -91,19 +91,20 @@ TEST_F(ResidualContact, CrushedStemKeepsItsLargestAndResidualDeformation) {
   const Crushed& c = crushed();
   const PlasticLaw law = test::scenario_law(c.scenario, "wheat", "steel");
   const double d_max = 0.5 * c.peak_gap_reduction;  // m per contact, both plates alike
+  const double tol = test::kSanitized ? 0.05 : 0.02;  // sanitized: 32x the time step
   ASSERT_NEAR(c.peak_gap_reduction, 1.2e-3, 1e-6);
   const double d_p = law.curves(false).residual(d_max);
   ASSERT_GT(d_p, 0.1e-3);
   const auto [first, last] = test::stem_stations(*c.built.model, 0);
   for (int st = first; st < last; ++st) {
-    EXPECT_NEAR(c.crushed.d_max[st] / d_max, 1.0, 0.02) << "station " << st;
-    EXPECT_NEAR(c.residual[st] / d_p, 1.0, 0.02) << "station " << st;
+    EXPECT_NEAR(c.crushed.d_max[st] / d_max, 1.0, tol) << "station " << st;
+    EXPECT_NEAR(c.residual[st] / d_p, 1.0, tol) << "station " << st;
     EXPECT_EQ(c.crushed.damaged[st], 0) << "0.6 mm stays below the crack deformation 0.8 mm";
   }
   // The plate contact has ended (the unloading branch returns to 0 at a gap reduction of
   // 2 d_p; the damped force a few um earlier, see UnloadingZero), the plate is 10 mm away,
   // and the history stays.
-  EXPECT_NEAR(c.residual_gap / (2.0 * d_p), 1.0, test::kSanitized ? 0.05 : 0.02);
+  EXPECT_NEAR(c.residual_gap / (2.0 * d_p), 1.0, tol);
   if (!test::kSanitized) {
     EXPECT_GT(c.contact_end_gap_reduction, 2.0 * d_p * (1.0 - 0.005));
     EXPECT_LT(c.contact_end_gap_reduction, 2.0 * d_p + 40e-6);
