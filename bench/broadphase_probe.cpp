@@ -68,6 +68,8 @@ void time_one(const Model& model, const std::vector<std::pair<Vec3, Vec3>>& from
               long& pairs) {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher(&configuration);
+  const btScalar saved_margin = gDbvtMargin;
+  gDbvtMargin = 0.0;  // Bullet's 0.05 m leaf fattening is metre-scale (dependency-notes.md)
   btDbvtBroadphase broadphase;
   NeighbourFilter filter(model);
   broadphase.getOverlappingPairCache()->setOverlapFilterCallback(&filter);
@@ -99,6 +101,7 @@ void time_one(const Model& model, const std::vector<std::pair<Vec3, Vec3>>& from
   }
   remove_all_pairs(*broadphase.getOverlappingPairCache(), dispatcher);
   for (btBroadphaseProxy* p : proxies) broadphase.destroyProxy(p, &dispatcher);
+  gDbvtMargin = saved_margin;
 }
 
 }  // namespace

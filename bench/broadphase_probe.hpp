@@ -1,10 +1,10 @@
 #pragma once
-// What a pair-list rebuild costs inside Bullet's btDbvtBroadphase, and what one setting
-// changes: the same proxies and AABBs as sim/broadphase.cpp (segment boxes grown by half the
-// skin, link boxes, neighbouring segments filtered), moved from one state to another, with
-// btDbvtBroadphase::m_deferedcollide false (Bullet's default, as in sim/broadphase.cpp: every
-// setAabb runs a tree query for its proxy) and true (one tree-tree pass in
-// calculateOverlappingPairs).
+// What a pair-list rebuild would cost inside Bullet's btDbvtBroadphase (its hashed pair cache,
+// updated pair by pair), for comparison with sim/broadphase.cpp (a btDbvt queried in parallel):
+// the same AABBs (segment boxes grown by half the skin, link boxes, neighbouring segments
+// filtered), moved from one state to another, with btDbvtBroadphase::m_deferedcollide false
+// (Bullet's default: every setAabb runs a tree query for its proxy) and true (one tree-tree
+// pass in calculateOverlappingPairs).
 #include "sim/model.hpp"
 #include "sim/state.hpp"
 

@@ -75,6 +75,10 @@ BulletKindTiming time_world(const Model& model, const State& state, bool with_li
   // broadphase grows its boxes, so the admitted pairs are the same set.
   const btScalar saved_threshold = gContactBreakingThreshold;
   gContactBreakingThreshold = 0.5 * skin;
+  // btDbvtBroadphase fattens every leaf by gDbvtMargin (0.05 m): at stem scale every box would
+  // overlap every other (dependency-notes.md). The skin above does that job.
+  const btScalar saved_margin = gDbvtMargin;
+  gDbvtMargin = 0.0;
 
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher(&configuration);
@@ -147,6 +151,7 @@ BulletKindTiming time_world(const Model& model, const State& state, bool with_li
   remove_all_pairs(*world.getPairCache(), dispatcher);
   for (auto& obj : objects) world.removeCollisionObject(obj.get());
   gContactBreakingThreshold = saved_threshold;
+  gDbvtMargin = saved_margin;
   return t;
 }
 

@@ -68,9 +68,7 @@ ContactLaws link_laws(const Model& model, const ContactMatrix& m, const SegmentL
 CandidatePairs candidate_pairs(const Model& model, const State& state) {
   CandidatePairs out;
   const MachineFrame frame(model, state);
-  double r_min = std::numeric_limits<double>::infinity();
-  for (double r : model.segments.radius) r_min = std::min(r_min, r);
-  out.skin = 0.5 * r_min;  // as DemContactStage: half the smallest radius
+  out.skin = verlet_skin(model);  // as DemContactStage
   Broadphase broadphase(model, frame.local_boxes, out.skin);
   const auto t0 = Clock::now();
   broadphase.update(model, state, frame.poses);
@@ -89,21 +87,26 @@ OwnNarrowphaseTiming time_own_narrowphase(const Model& model, const State& state
   const double dt = model.time_step;
   AxisQuadrature q;
   ContactResult result;
+  std::vector<HistoryCandidate> history;
   std::vector<int> triangles;
+  // Segment axes, once per step in the contact stage (a per-segment cost, not per pair).
+  std::vector<SegmentAxis> axes;
+  compute_segment_axes(model, state, axes);
   OwnNarrowphaseTiming out;
   out.stem.pairs = static_cast<long>(pairs.stem_pairs.size());
   out.mesh.pairs = static_cast<long>(pairs.link_pairs.size());
 
   // The per-pair body of DemContactStage::compute, split into geometry and law.
   auto stem_pair = [&](const SegmentPair& p, bool with_law) {
-    stem_pair_quadrature(model, state, p.a, p.b, q);
-    if (!with_law) return q.count > 0;
+    stem_pair_quadrature(model, axes, p.a, p.b, q);
+    if (!with_law || q.count == 0) return q.count > 0;  // as the stage: no law without points
     PartnerMotion partner;
     partner.reference = state.position[p.b];
     partner.velocity = state.velocity[p.b];
     partner.angular_velocity = state.angular_velocity[p.b];
     partner.mass = model.segments.mass[p.b];
-    evaluate_contact(model, state, p.a, partner, stem_laws(model, matrix, p), q, dt, result);
+    history.clear();
+    evaluate_contact(model, state, p.a, partner, stem_laws(model, matrix, p), q, dt, result, history);
     return result.active;
   };
   auto mesh_pair = [&](const SegmentLinkPair& p, bool with_law) {
@@ -115,13 +118,15 @@ OwnNarrowphaseTiming time_own_narrowphase(const Model& model, const State& state
     const Vec3 e1 = local_T_world * (state.position[p.segment] + half);
     const Vec3 r = Vec3::Constant(model.segments.radius[p.segment] * 1.01);
     frame.bvh[p.link]->candidates(e0.cwiseMin(e1) - r, e0.cwiseMax(e1) + r, triangles);
-    mesh_quadrature(model, state, p.segment, frame.bvh[p.link]->mesh(), pose, triangles, q);
+    mesh_quadrature(model, axes[p.segment], p.segment, frame.bvh[p.link]->mesh(), pose, triangles, q);
     if (!with_law) return q.count > 0;
     PartnerMotion partner;
     partner.reference = pose.translation();
     partner.velocity = frame.velocity[p.link];
     partner.angular_velocity = frame.spin[p.link];
-    evaluate_contact(model, state, p.segment, partner, link_laws(model, matrix, p), q, dt, result);
+    history.clear();
+    evaluate_contact(model, state, p.segment, partner, link_laws(model, matrix, p), q, dt, result,
+                     history);
     return result.active;
   };
 

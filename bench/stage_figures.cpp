@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "sim/broadphase.hpp"
 #include "sim/simulation.hpp"
 
 namespace stemsim::bench {
@@ -28,9 +29,7 @@ StageFigures time_steps(std::shared_ptr<const Model> model, const State& start, 
   auto owned = std::make_unique<Simulation>(model, start);
   Simulation& sim = *owned;
   for (long i = 0; i < warmup; ++i) sim.step();
-  double r_min = 1e300;
-  for (double r : model->segments.radius) r_min = std::min(r_min, r);
-  RebuildCounter rebuilds(*model, 0.5 * r_min);  // skin as in DemContactStage
+  RebuildCounter rebuilds(*model, verlet_skin(*model));  // skin as in DemContactStage
   rebuilds.check(sim.state());
   const StageTimer before = sim.timer();
   for (long i = 0; i < steps; ++i) {

@@ -160,9 +160,10 @@ int main(int argc, char** argv) {
       double(pairs.stem_pairs.size() + pairs.link_pairs.size()) / segments, 1e3 * pairs.seconds);
   const RebuildTiming rebuild = time_dbvt_rebuild(*model, pressed_start, pressed_end, pairs.skin);
   fmt::print(
-      "  pair-list rebuild in btDbvtBroadphase ({} steps of motion): {:.1f} ms as "
-      "sim/broadphase.cpp does it (a tree query per setAabb), {:.1f} ms with "
-      "m_deferedcollide = true; {} / {} overlapping pairs\n",
+      "  the same pair list kept by Bullet's btDbvtBroadphase ({} steps of motion, 1 thread): "
+      "{:.1f} ms with its default (a tree query per setAabb), {:.1f} ms with "
+      "m_deferedcollide = true; {} / {} overlapping pairs (sim/broadphase.cpp instead queries a "
+      "btDbvt in parallel: the rebuild figure above)\n",
       two.steps + 2, 1e3 * rebuild.immediate_s, 1e3 * rebuild.deferred_s, rebuild.immediate_pairs,
       rebuild.deferred_pairs);
   const OwnNarrowphaseTiming plastic =

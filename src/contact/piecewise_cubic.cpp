@@ -124,6 +124,18 @@ double PiecewiseCubic::integral(double x) const {
   return p->integral_before + u * (p->a + u * (p->b / 2.0 + u * (p->c / 3.0 + u * p->e / 4.0)));
 }
 
+PiecewiseCubic::Sample PiecewiseCubic::sample(double x) const {
+  const Piece* p = piece_at(x);
+  if (!p) {
+    const double u = x - x_end_;
+    return {y_end_ + s_end_ * u, s_end_, integral_end_ + u * (y_end_ + 0.5 * s_end_ * u)};
+  }
+  const double u = x - p->x0;
+  if (u < 0.0) return {p->a + p->b * u, p->b, u * (p->a + 0.5 * p->b * u)};
+  return {p->a + u * (p->b + u * (p->c + u * p->e)), p->b + u * (2.0 * p->c + 3.0 * u * p->e),
+          p->integral_before + u * (p->a + u * (p->b / 2.0 + u * (p->c / 3.0 + u * p->e / 4.0)))};
+}
+
 double PiecewiseCubic::max_slope(double x_limit) const {
   double best = pieces_.front().b;
   for (const Piece& p : pieces_) {

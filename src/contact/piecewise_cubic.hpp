@@ -41,6 +41,11 @@ class PiecewiseCubic {
   double slope(double x) const;
   /// Integral of value() from the first knot to x (negative for x below it). Exact.
   double integral(double x) const;
+  /// value(x), slope(x) and integral(x) with one knot search.
+  struct Sample {
+    double value = 0.0, slope = 0.0, integral = 0.0;
+  };
+  Sample sample(double x) const;
   /// Largest slope on [first knot, x_limit] (exact: each piece's slope is a quadratic).
   double max_slope(double x_limit) const;
 

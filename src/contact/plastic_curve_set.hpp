@@ -45,6 +45,34 @@ class PlasticCurveSet {
     if (d_max - d_p > kTinyGap && virgin_.force(d_max) > 0.0) return d_p;
     return virgin_.zero_force_end();
   }
+  /// force(d, d_max), slope(d, d_max) and stored_energy(d, d_max) in one evaluation.
+  struct State {
+    double force = 0.0;   // N/m
+    double slope = 0.0;   // N/m^2
+    double energy = 0.0;  // J/m, recoverable
+  };
+  State evaluate(double d, double d_max) const;
+
+  /// The unloading branch under one history d_max, with the virgin force there looked up
+  /// once: evaluate(d, branch(d_max)) == evaluate(d, d_max), cheaper when d_max is fixed and d
+  /// varies (the series split's Newton iterations).
+  struct Branch {
+    double d_max = 0.0;  // m
+    double d_p = 0.0;    // m, residual(d_max)
+    double gap = 0.0;    // m, d_max - d_p
+    double f_max = 0.0;  // N/m, f_v(d_max)
+    /// True if d in (d_p, d_max] follows f_u (else the virgin curve holds there).
+    bool unloading() const { return gap > kTinyGap && f_max > 0.0; }
+  };
+  Branch branch(double d_max) const;
+  State evaluate(double d, const Branch& branch) const;
+  /// zero_force_limit(branch.d_max).
+  double zero_force_limit(const Branch& branch) const {
+    return branch.unloading() ? branch.d_p : virgin_.zero_force_end();
+  }
+  /// f_max^(1 / n_u) / gap (N/m)^(1/n_u) / m: on the branch f_u(d)^(1/n_u) = this (d - d_p),
+  /// linear in d, which makes the series split of two branches with one n_u closed-form.
+  double branch_root_slope(const Branch& branch) const;
   /// Tangent stiffness df/dd, N/m^2 (0 for d <= d_p).
   double slope(double d, double d_max) const;
   /// Recoverable energy per length at d (J/m): integral of f_u from d_p to d. For d >= d_max
@@ -81,6 +109,11 @@ class PlasticCurveSet {
     if (n_u_ == 1.0) return ratio;
     if (n_u_ == 2.0) return ratio * ratio;
     return std::pow(ratio, n_u_);
+  }
+  double power_minus_one(double ratio) const {  // ratio^(n_u - 1), ratio in (0, 1]
+    if (n_u_ == 1.0) return 1.0;
+    if (n_u_ == 2.0) return ratio;
+    return std::pow(ratio, n_u_ - 1.0);
   }
 
   VirginCurve virgin_;

@@ -8,41 +8,64 @@ namespace stemsim {
 SeriesSplit split_overlap(const PlasticCurveSet& c1, double d_max1, const PlasticCurveSet& c2,
                           double d_max2, double delta) {
   if (!(delta > 0.0)) return {};
-  auto f1 = [&](double x) { return c1.force(x, d_max1); };
-  auto f2 = [&](double x) { return c2.force(x, d_max2); };
-  if (&c1 == &c2 && d_max1 == d_max2) {
-    const double half = 0.5 * delta;
-    return {half, half, f1(half)};
+  const double half = 0.5 * delta;
+  auto at = [&](double d1, const PlasticCurveSet::State& s1, const PlasticCurveSet::State& s2) {
+    return SeriesSplit{d1, delta - d1, std::min(s1.force, s2.force), s1, s2};
+  };
+  if (&c1 == &c2 && (d_max1 == d_max2 || (half >= d_max1 && half >= d_max2))) {
+    // One function on both sides (same curve, same branch): the root is the midpoint.
+    const PlasticCurveSet::State s = c1.evaluate(half, std::max(d_max1, d_max2));
+    return {half, half, s.force, s, s};
   }
-  auto g = [&](double x) { return f1(x) - f2(delta - x); };  // non-decreasing in x
-
+  // Each side's branch under its history, looked up once for all evaluations below.
+  const PlasticCurveSet::Branch b1 = c1.branch(d_max1), b2 = c2.branch(d_max2);
   // Both forces vanish for d1 in [delta - z2, z1] (if that is not empty): its midpoint.
-  const double z1 = c1.zero_force_limit(d_max1), z2 = c2.zero_force_limit(d_max2);
+  const double z1 = c1.zero_force_limit(b1), z2 = c2.zero_force_limit(b2);
   if (z1 >= 0.0 && z2 >= 0.0 && z1 + z2 >= delta) {
     const double lo = std::max(0.0, delta - z2), hi = std::min(delta, z1);
     const double d1 = 0.5 * (lo + hi);
-    return {d1, delta - d1, 0.0};
+    return at(d1, c1.evaluate(d1, b1), c2.evaluate(delta - d1, b2));
   }
-  if (g(0.0) >= 0.0) return {0.0, delta, f2(delta)};
-  if (g(delta) <= 0.0) return {delta, 0.0, f1(delta)};
+  // Both parts on their unloading branches with one exponent n: f_i^(1/n) = a_i (d_i - d_p,i)
+  // is linear, so a_1 (x - d_p,1) = a_2 (delta - x - d_p,2) gives the root directly; it holds
+  // if each part lands inside its branch, d_p,i <= d_i <= d_max,i.
+  if (b1.unloading() && b2.unloading() && c1.unload_exponent() == c2.unload_exponent()) {
+    const double a1 = c1.branch_root_slope(b1), a2 = c2.branch_root_slope(b2);
+    const double x = (a1 * b1.d_p + a2 * (delta - b2.d_p)) / (a1 + a2);
+    if (x >= b1.d_p && x <= b1.d_max && delta - x >= b2.d_p && delta - x <= b2.d_max)
+      return at(x, c1.evaluate(x, b1), c2.evaluate(delta - x, b2));
+  }
+  // g(x) = f_1(x) - f_2(delta - x) is non-decreasing in x.
+  {
+    const PlasticCurveSet::State s1 = c1.evaluate(0.0, b1), s2 = c2.evaluate(delta, b2);
+    if (s1.force - s2.force >= 0.0) return at(0.0, s1, s2);
+  }
+  {
+    const PlasticCurveSet::State s1 = c1.evaluate(delta, b1), s2 = c2.evaluate(0.0, b2);
+    if (s1.force - s2.force <= 0.0) return at(delta, s1, s2);
+  }
 
   // Safeguarded Newton: stop when the forces agree to 1e-14 or the bracket is a few ulps wide
   // (1e-12 delta is reached long before either).
   double a = 0.0, b = delta;  // g(a) <= 0 <= g(b)
-  double x = 0.5 * delta;
+  double x = half;
+  PlasticCurveSet::State s1, s2;
+  double evaluated_at = -1.0;
   for (int it = 0; it < 200; ++it) {
-    const double f1x = f1(x), f2x = f2(delta - x), gx = f1x - f2x;
-    if (std::abs(gx) <= 1e-14 * (f1x + f2x)) break;
+    evaluated_at = x;
+    s1 = c1.evaluate(x, b1);
+    s2 = c2.evaluate(delta - x, b2);
+    const double gx = s1.force - s2.force;
+    if (std::abs(gx) <= 1e-14 * (s1.force + s2.force)) break;
     (gx < 0.0 ? a : b) = x;
     if (b - a <= 4e-16 * delta) break;
-    const double dg = c1.slope(x, d_max1) + c2.slope(delta - x, d_max2);
+    const double dg = s1.slope + s2.slope;
     double next = dg > 0.0 ? x - gx / dg : a - 1.0;  // Newton, else bisection
     if (!(next > a && next < b)) next = 0.5 * (a + b);
     x = next;
   }
-  const double d1 = x;
-  const double d2 = delta - d1;
-  return {d1, d2, std::min(f1(d1), f2(d2))};
+  if (x != evaluated_at) return at(x, c1.evaluate(x, b1), c2.evaluate(delta - x, b2));
+  return at(x, s1, s2);
 }
 
 }  // namespace stemsim

@@ -10,15 +10,18 @@ struct SeriesSplit {
   double d1 = 0.0;     // m, deformation of stem 1
   double d2 = 0.0;     // m, deformation of stem 2 (= delta - d1)
   double force = 0.0;  // N/m, common force per length
+  PlasticCurveSet::State state1, state2;  // each stem's curve at its own part
 };
 
 /// Solves f_1(d_1, d_max1) = f_2(delta - d_1, d_max2) for d_1 in [0, delta] (the difference is
 /// monotone in d_1): safeguarded Newton with a bisection bracket until the forces agree to
-/// 1e-14 relative (or the bracket is ulps wide; far below 1e-12 delta). Fast path: the
-/// same curve-set object and the same d_max -> delta / 2 each. If the root is an interval where
-/// both forces are 0 (both stems unloaded below their residual deformation), its midpoint. If
-/// even d_1 = 0 (or delta) leaves one stem stronger (a table with f(0) > 0), that end, with the
-/// force of the weaker stem. delta <= 0 -> all zero.
+/// 1e-14 relative (or the bracket is ulps wide; far below 1e-12 delta). Fast path: the same
+/// curve-set object with both parts on the virgin curve at delta / 2 (or the same d_max) ->
+/// delta / 2 each. If the root is an interval where both forces are 0 (both stems unloaded
+/// below their residual deformation), its midpoint. Both parts on unloading branches with one
+/// exponent: closed form (f^(1/n_u) is linear in d there). If even d_1 = 0 (or delta) leaves one stem
+/// stronger (a table with f(0) > 0), that end, with the force of the weaker stem.
+/// delta <= 0 -> all zero.
 SeriesSplit split_overlap(const PlasticCurveSet& curves1, double d_max1,
                           const PlasticCurveSet& curves2, double d_max2, double delta);
 

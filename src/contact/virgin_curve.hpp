@@ -77,6 +77,13 @@ class VirginCurve {
   double slope(double d) const { return d < 0.0 ? 0.0 : shape_.slope(d); }
   /// Integral of f_v from 0 to d, J/m (exact for the interpolant); 0 for d <= 0.
   double energy(double d) const { return d <= 0.0 ? 0.0 : shape_.integral(d); }
+  /// force(d), slope(d) and energy(d) at once (one knot search).
+  PiecewiseCubic::Sample sample(double d) const {
+    if (d < 0.0) return {};
+    PiecewiseCubic::Sample s = shape_.sample(d);
+    if (d == 0.0) s.integral = 0.0;
+    return s;
+  }
   /// Largest slope on [0, d_limit], N/m^2 (for the time step).
   double max_slope(double d_limit) const { return shape_.max_slope(std::max(d_limit, 0.0)); }
 

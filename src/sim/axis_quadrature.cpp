@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/parallel.hpp"
 
 namespace stemsim {
 
@@ -13,18 +14,6 @@ namespace {
 constexpr std::array<double, 3> kGauss3Node = {-0.7745966692414834, 0.0, 0.7745966692414834};
 constexpr std::array<double, 3> kGauss3Weight = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
 constexpr std::array<double, 2> kGauss2Node = {-0.5773502691896258, 0.5773502691896258};
-
-struct Axis {
-  Vec3 start;      // m, world
-  Vec3 direction;  // unit
-  double length;   // m
-};
-
-Axis axis_of(const Model& model, const State& state, int s) {
-  const Vec3 dir = state.orientation[s] * Vec3::UnitX();
-  const double h = model.segments.half_length[s];
-  return {state.position[s] - h * dir, dir, 2.0 * h};
-}
 
 int station_at(const Model& model, int segment, double s_over_length) {
   const int k = model.stations_per_segment;
@@ -52,11 +41,23 @@ bool clip_quadratic(double A, double B, double C, double& lo, double& hi) {
 
 }  // namespace
 
-void stem_pair_quadrature(const Model& model, const State& state, int a, int b,
+void compute_segment_axes(const Model& model, const State& state, std::vector<SegmentAxis>& axes) {
+  const auto n = static_cast<long>(model.segments.size());
+  axes.resize(n);
+#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
+  for (long s = 0; s < n; ++s) {
+    const Vec3 dir = state.orientation[s] * Vec3::UnitX();
+    const double h = model.segments.half_length[s];
+    axes[s] = {state.position[s] - h * dir, dir, 2.0 * h};
+  }
+}
+
+void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& axes, int a, int b,
                           AxisQuadrature& q) {
   q.count = 0;
   q.deepest = 0.0;
-  const Axis A = axis_of(model, state, a), B = axis_of(model, state, b);
+  const SegmentAxis& A = axes[a];
+  const SegmentAxis& B = axes[b];
   const double reach = model.segments.radius[a] + model.segments.radius[b];  // m
   const Vec3 r0 = A.start - B.start;
   const double wu = A.direction.dot(B.direction);
@@ -115,13 +116,12 @@ void stem_pair_quadrature(const Model& model, const State& state, int a, int b,
   }
 }
 
-void mesh_quadrature(const Model& model, const State& state, int segment, const TriangleMesh& mesh,
+void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, const TriangleMesh& mesh,
                      const Eigen::Isometry3d& link_pose, std::span<const int> candidates,
                      AxisQuadrature& q) {
   q.count = 0;
   q.deepest = 0.0;
   if (candidates.empty()) return;
-  const Axis A = axis_of(model, state, segment);
   const double R = model.segments.radius[segment];
   const int k = model.stations_per_segment;
   const int samples = 2 * k + 1;  // station ends and midpoints

@@ -5,6 +5,7 @@
 // each point reads and writes one station's history.
 #include <array>
 #include <span>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -34,17 +35,26 @@ struct AxisQuadrature {
   double deepest = 0.0;
 };
 
+/// A segment's axis at the current state, computed once per step for all its contacts.
+struct SegmentAxis {
+  Vec3 start = Vec3::Zero();      // m, world: the end at s = 0
+  Vec3 direction = Vec3::UnitX(); // unit, world
+  double length = 0.0;            // m
+};
+void compute_segment_axes(const Model& model, const State& state, std::vector<SegmentAxis>& axes);
+
 /// Stem pair: integrates along a's axis over the points whose foot on b's axis lies within b
 /// (so the segments of a stem chain share a crossing without double counting) and whose axis
 /// distance is below R_a + R_b. Per station, 3-point Gauss–Legendre on the contact interval,
 /// which is found exactly from the quadratic distance to b's axis line.
-void stem_pair_quadrature(const Model& model, const State& state, int a, int b, AxisQuadrature& q);
+void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& axes, int a, int b,
+                          AxisQuadrature& q);
 
 /// Segment on a machine mesh at world pose `link_pose`: the signed distance to the mesh (one
 /// closest feature, so no double counting across triangles) is sampled at the station ends
 /// and midpoints, interpolated linearly in between (exact on flat faces), and f is integrated
 /// on the overlapping part with 2-point Gauss–Legendre per half-station.
-void mesh_quadrature(const Model& model, const State& state, int segment, const TriangleMesh& mesh,
+void mesh_quadrature(const Model& model, const SegmentAxis& axis, int segment, const TriangleMesh& mesh,
                      const Eigen::Isometry3d& link_pose, std::span<const int> candidates,
                      AxisQuadrature& q);
 

@@ -1,10 +1,11 @@
-#include "core/parallel.hpp"
 #include "sim/broadphase.hpp"
 
-#include <btBulletCollisionCommon.h>
+#include <BulletCollision/BroadphaseCollision/btDbvt.h>
 
 #include <algorithm>
 #include <cstdint>
+
+#include "core/parallel.hpp"
 
 namespace stemsim {
 
@@ -12,74 +13,16 @@ static_assert(sizeof(btScalar) == 8, "stemsim needs Bullet's double-precision bu
 
 namespace {
 
-constexpr int kSegmentGroup = 1;
-constexpr int kLinkGroup = 2;
-
-/// Body ids in Bullet's user pointer: segment s >= 0, machine link l as -(l + 1).
-void* encode(std::intptr_t id) { return reinterpret_cast<void*>(id); }
-std::intptr_t decode(const btBroadphaseProxy* p) {
-  return reinterpret_cast<std::intptr_t>(p->m_clientObject);
-}
-
 btVector3 bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
 
-/// Drops neighbouring segments of one stem (they are joined, not in contact) and link-link
-/// pairs (rigid machine parts do not collide with each other).
-class StemPairFilter : public btOverlapFilterCallback {
- public:
-  explicit StemPairFilter(const Model& model) : model_(model) {}
-  bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override {
-    if (!(p0->m_collisionFilterGroup & p1->m_collisionFilterMask) ||
-        !(p1->m_collisionFilterGroup & p0->m_collisionFilterMask)) {
-      return false;
-    }
-    const std::intptr_t a = decode(p0), b = decode(p1);
-    if (a < 0 || b < 0) return a >= 0 || b >= 0;
-    const auto& seg = model_.segments;
-    return !(seg.stem[a] == seg.stem[b] && std::abs(seg.index_in_stem[a] - seg.index_in_stem[b]) <= 1);
+/// Collects the segment ids (leaf data) of the leaves a query volume overlaps.
+struct LeafCollector : btDbvt::ICollide {
+  std::vector<int>* hits = nullptr;
+  void Process(const btDbvtNode* leaf) override {
+    hits->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(leaf->data)));
   }
-
- private:
-  const Model& model_;
 };
 
-}  // namespace
-
-struct Broadphase::Bullet {
-  explicit Bullet(const Model& model) : dispatcher(&configuration), filter(model) {
-    broadphase.getOverlappingPairCache()->setOverlapFilterCallback(&filter);
-    // Collide the trees once in calculateOverlappingPairs instead of once per setAabb:
-    // the same pairs, about 3x cheaper per rebuild on a 20k-segment bed (bench/README.md).
-    broadphase.m_deferedcollide = true;
-    dispatcher.setDispatcherFlags(0);  // no relative contact-breaking threshold
-  }
-  btDefaultCollisionConfiguration configuration;
-  btCollisionDispatcher dispatcher;
-  btDbvtBroadphase broadphase;
-  StemPairFilter filter;
-  std::vector<btBroadphaseProxy*> segment_proxies;
-  std::vector<btBroadphaseProxy*> link_proxies;  // null for links without geometry
-};
-
-Broadphase::Broadphase(const Model& model, std::vector<std::pair<Vec3, Vec3>> link_aabbs_local,
-                       double skin)
-    : link_aabbs_local_(std::move(link_aabbs_local)), skin_(skin) {
-  // Bullet's leaf fattening and contact-breaking defaults are metre-scale (0.05 m, 0.02 m):
-  // at stem scale every AABB would overlap every other. Our skin does that job instead.
-  gDbvtMargin = 0.0;
-  gContactBreakingThreshold = 0.0;
-  bullet_ = std::make_unique<Bullet>(model);
-}
-
-Broadphase::~Broadphase() {
-  if (!bullet_) return;
-  for (btBroadphaseProxy* p : bullet_->segment_proxies)
-    bullet_->broadphase.destroyProxy(p, &bullet_->dispatcher);
-  for (btBroadphaseProxy* p : bullet_->link_proxies)
-    if (p) bullet_->broadphase.destroyProxy(p, &bullet_->dispatcher);
-}
-
-namespace {
 std::pair<Vec3, Vec3> world_aabb(const Eigen::Isometry3d& pose, const Vec3& lo, const Vec3& hi) {
   Vec3 wlo = Vec3::Constant(1e300), whi = Vec3::Constant(-1e300);
   for (int c = 0; c < 8; ++c) {
@@ -90,7 +33,33 @@ std::pair<Vec3, Vec3> world_aabb(const Eigen::Isometry3d& pose, const Vec3& lo, 
   }
   return {wlo, whi};
 }
+
+/// Leaves per group merged bottom-up in the tree build (see Broadphase::rebuild).
+constexpr int kBottomUpLeaves = 16;
+
+bool empty_box(const std::pair<Vec3, Vec3>& box) { return (box.first.array() > box.second.array()).any(); }
+
 }  // namespace
+
+double verlet_skin(const Model& model) {
+  double r_min = 1e300;
+  for (double r : model.segments.radius) r_min = std::min(r_min, r);
+  return model.segments.size() > 0 ? 0.5 * r_min : 1e-3;
+}
+
+/// Bullet's tree over the grown segment boxes (no fattening: gDbvtMargin is not used by a
+/// bare btDbvt, leaves hold exactly the boxes inserted).
+struct Broadphase::Tree {
+  btDbvt segments;
+  std::vector<btDbvtVolume> volumes;  // per segment, grown by skin / 2
+  std::vector<btDbvtNode*> leaves;     // per segment
+};
+
+Broadphase::Broadphase(const Model&, std::vector<std::pair<Vec3, Vec3>> link_aabbs_local,
+                       double skin)
+    : tree_(std::make_unique<Tree>()), link_aabbs_local_(std::move(link_aabbs_local)), skin_(skin) {}
+
+Broadphase::~Broadphase() = default;
 
 bool Broadphase::moved_beyond_skin(const Model& model, const State& state,
                                    const std::vector<Eigen::Isometry3d>& link_poses) const {
@@ -108,7 +77,7 @@ bool Broadphase::moved_beyond_skin(const Model& model, const State& state,
   if (moved) return true;
   for (std::size_t l = 0; l < link_poses.size(); ++l) {
     const auto& [lo, hi] = link_aabbs_local_[l];
-    if ((lo.array() > hi.array()).any()) continue;
+    if (empty_box(link_aabbs_local_[l])) continue;
     // Largest displacement of any AABB corner of the link since the rebuild.
     for (int c = 0; c < 8; ++c) {
       const Vec3 corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(), (c & 4) ? hi.z() : lo.z());
@@ -128,63 +97,76 @@ bool Broadphase::update(const Model& model, const State& state,
 
 void Broadphase::rebuild(const Model& model, const State& state,
                          const std::vector<Eigen::Isometry3d>& link_poses) {
-  Bullet& b = *bullet_;
-  const std::size_t n = model.segments.size();
+  Tree& tree = *tree_;
+  const auto& seg = model.segments;
+  const auto n = static_cast<long>(seg.size());
   end0_at_rebuild_.resize(n);
   end1_at_rebuild_.resize(n);
+  tree.volumes.resize(n);
   const double grow = 0.5 * skin_;  // each side grows by half the skin: pairs within skin
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 half = state.orientation[i] * Vec3(model.segments.half_length[i], 0, 0);
+#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
+  for (long i = 0; i < n; ++i) {
+    const Vec3 half = state.orientation[i] * Vec3(seg.half_length[i], 0, 0);
     const Vec3 e0 = state.position[i] - half, e1 = state.position[i] + half;
     end0_at_rebuild_[i] = e0;
     end1_at_rebuild_[i] = e1;
-    const Vec3 r = Vec3::Constant(model.segments.radius[i] + grow);
-    const Vec3 lo = e0.cwiseMin(e1) - r, hi = e0.cwiseMax(e1) + r;
-    if (b.segment_proxies.size() <= i) {
-      b.segment_proxies.push_back(b.broadphase.createProxy(
-          bt(lo), bt(hi), CAPSULE_SHAPE_PROXYTYPE, encode(static_cast<std::intptr_t>(i)),
-          kSegmentGroup, kSegmentGroup | kLinkGroup, &b.dispatcher));
-    } else {
-      b.broadphase.setAabb(b.segment_proxies[i], bt(lo), bt(hi), &b.dispatcher);
-    }
+    const Vec3 r = Vec3::Constant(seg.radius[i] + grow);
+    tree.volumes[i] = btDbvtVolume::FromMM(bt(e0.cwiseMin(e1) - r), bt(e0.cwiseMax(e1) + r));
   }
+  // The leaves keep their segment; their boxes are replaced and the inner nodes rebuilt:
+  // btDbvt::optimizeTopDown splits at the centre along the longest spread down to
+  // kBottomUpLeaves leaves, then merges those bottom-up by smallest joint volume (quadratic in
+  // the group). All boxes moved, so a fresh tree is both cheaper to make and to query than
+  // re-inserting leaves one by one. Measured on the 20k bed (1 thread, build + 20k queries):
+  // threshold 4: 12 + 51 ms, 16: 8 + 34 ms, 32: 14 + 29 ms, 128: 97 + 25 ms; re-insertion
+  // 16 + 40 ms. The build is serial and the queries parallel, so 16.
+  if (tree.leaves.size() != static_cast<std::size_t>(n)) {
+    tree.segments.clear();
+    tree.leaves.resize(n);
+    for (long i = 0; i < n; ++i) {
+      tree.leaves[i] = tree.segments.insert(tree.volumes[i],
+                                            reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+    }
+  } else {
+    for (long i = 0; i < n; ++i) tree.leaves[i]->volume = tree.volumes[i];
+  }
+  tree.segments.optimizeTopDown(kBottomUpLeaves);
+
+  // One query per segment; pairs (a, b > a), neighbouring segments of a stem dropped (they are
+  // joined, not in contact).
+  segment_pairs_ = collect_in_index_order<SegmentPair>(n, [&](long a, std::vector<SegmentPair>& out) {
+    thread_local std::vector<int> hits;
+    thread_local btNodeStack stack;
+    LeafCollector collect;
+    collect.hits = &hits;
+    hits.clear();
+    tree.segments.collideTVNoStackAlloc(tree.segments.m_root, tree.volumes[a], stack, collect);
+    std::sort(hits.begin(), hits.end());
+    for (const int b : hits) {
+      if (b <= a) continue;
+      if (seg.stem[a] == seg.stem[b] && std::abs(seg.index_in_stem[a] - seg.index_in_stem[b]) <= 1)
+        continue;
+      out.push_back({static_cast<int>(a), b});
+    }
+  });
+
+  // Machine links against the segment tree; no link-link pairs.
   link_pose_at_rebuild_ = link_poses;
-  b.link_proxies.resize(link_poses.size(), nullptr);
-  for (std::size_t l = 0; l < link_poses.size(); ++l) {
-    const auto& [llo, lhi] = link_aabbs_local_[l];
-    if ((llo.array() > lhi.array()).any()) continue;
-    auto [lo, hi] = world_aabb(link_poses[l], llo, lhi);
+  link_pairs_.clear();
+  std::vector<int> hits;
+  btNodeStack stack;
+  LeafCollector collect;
+  collect.hits = &hits;
+  for (std::size_t l = 0; l < link_poses.size() && l < link_aabbs_local_.size(); ++l) {
+    if (empty_box(link_aabbs_local_[l])) continue;
+    auto [lo, hi] = world_aabb(link_poses[l], link_aabbs_local_[l].first, link_aabbs_local_[l].second);
     lo -= Vec3::Constant(grow);
     hi += Vec3::Constant(grow);
-    if (!b.link_proxies[l]) {
-      b.link_proxies[l] = b.broadphase.createProxy(
-          bt(lo), bt(hi), TRIANGLE_MESH_SHAPE_PROXYTYPE,
-          encode(-static_cast<std::intptr_t>(l) - 1), kLinkGroup, kSegmentGroup, &b.dispatcher);
-    } else {
-      b.broadphase.setAabb(b.link_proxies[l], bt(lo), bt(hi), &b.dispatcher);
-    }
+    hits.clear();
+    tree.segments.collideTVNoStackAlloc(tree.segments.m_root, btDbvtVolume::FromMM(bt(lo), bt(hi)),
+                                        stack, collect);
+    for (const int s : hits) link_pairs_.push_back({s, static_cast<int>(l)});
   }
-  b.broadphase.calculateOverlappingPairs(&b.dispatcher);
-
-  // Bullet's pair list is a superset (fattened leaves): keep pairs whose grown AABBs overlap.
-  segment_pairs_.clear();
-  link_pairs_.clear();
-  const btBroadphasePairArray& pairs = b.broadphase.getOverlappingPairCache()->getOverlappingPairArray();
-  for (int k = 0; k < pairs.size(); ++k) {
-    const btBroadphaseProxy* p0 = pairs[k].m_pProxy0;
-    const btBroadphaseProxy* p1 = pairs[k].m_pProxy1;
-    if (!TestAabbAgainstAabb2(p0->m_aabbMin, p0->m_aabbMax, p1->m_aabbMin, p1->m_aabbMax)) continue;
-    const std::intptr_t a = decode(p0), c = decode(p1);
-    if (a >= 0 && c >= 0) {
-      segment_pairs_.push_back({static_cast<int>(std::min(a, c)), static_cast<int>(std::max(a, c))});
-    } else if (a >= 0) {
-      link_pairs_.push_back({static_cast<int>(a), static_cast<int>(-c - 1)});
-    } else if (c >= 0) {
-      link_pairs_.push_back({static_cast<int>(c), static_cast<int>(-a - 1)});
-    }
-  }
-  std::sort(segment_pairs_.begin(), segment_pairs_.end(),
-            [](const SegmentPair& x, const SegmentPair& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
   std::sort(link_pairs_.begin(), link_pairs_.end(), [](const SegmentLinkPair& x, const SegmentLinkPair& y) {
     return x.segment != y.segment ? x.segment < y.segment : x.link < y.link;
   });

@@ -1,9 +1,14 @@
 #pragma once
-// Candidate contact pairs from Bullet's dynamic AABB tree (btDbvtBroadphase, double build),
-// with a Verlet skin: AABBs are grown by `skin` and the pair list is rebuilt only when a
-// segment or a machine link has moved by more than skin / 2 since the last rebuild, so every
-// pair that can touch before then is already listed (dependency-notes.md: margins set for the
-// stem scale, neighbouring segments excluded, no link-link pairs).
+// Candidate contact pairs from Bullet's dynamic AABB tree (btDbvt, double build), with a
+// Verlet skin: AABBs are grown by `skin` and the pair list is rebuilt only when a segment or a
+// machine link has moved by more than skin / 2 since the last rebuild, so every pair that can
+// touch before then is already listed (dependency-notes.md: margins set for the stem scale,
+// neighbouring segments excluded, no link-link pairs).
+//
+// A rebuild rebuilds the tree top-down from the grown segment boxes and queries it once per
+// segment, in parallel (each query only reads the tree). Bullet's btDbvtBroadphase would do
+// the same search but keeps the pairs in a hashed pair cache, updated one pair at a time and
+// serially: on a 20,000-segment bed that cache was ~90 % of a rebuild (bench/README.md).
 #include <memory>
 #include <vector>
 
@@ -21,6 +26,10 @@ struct SegmentLinkPair {
   int segment, link;
 };
 
+/// The Verlet skin of a model (m): the smallest segment radius. Pairs are re-found when
+/// anything moved by half of it, so it bounds the motion between rebuilds to R / 2.
+double verlet_skin(const Model& model);
+
 class Broadphase {
  public:
   /// `link_aabbs_local`: per machine link its mesh AABB in the link frame (lo, hi), or an empty
@@ -35,20 +44,20 @@ class Broadphase {
   bool update(const Model& model, const State& state,
               const std::vector<Eigen::Isometry3d>& link_poses);
 
-  /// Sorted candidate pairs (deterministic order).
+  /// Candidate pairs sorted by (a, b) and (segment, link): the same lists for any thread count.
   const std::vector<SegmentPair>& segment_pairs() const { return segment_pairs_; }
   const std::vector<SegmentLinkPair>& link_pairs() const { return link_pairs_; }
   double skin() const { return skin_; }
   long rebuilds() const { return rebuilds_; }
 
  private:
-  struct Bullet;
+  struct Tree;
   void rebuild(const Model& model, const State& state,
                const std::vector<Eigen::Isometry3d>& link_poses);
   bool moved_beyond_skin(const Model& model, const State& state,
                          const std::vector<Eigen::Isometry3d>& link_poses) const;
 
-  std::unique_ptr<Bullet> bullet_;
+  std::unique_ptr<Tree> tree_;
   std::vector<std::pair<Vec3, Vec3>> link_aabbs_local_;
   double skin_;  // m
   std::vector<SegmentPair> segment_pairs_;

@@ -10,23 +10,25 @@ namespace stemsim {
 
 namespace {
 
-void add_history(ContactResult& out, int station, double d, const PairLaw& law, int partner) {
-  for (int i = 0; i < out.history_count; ++i) {
-    HistoryCandidate& h = out.history[i];
-    if (h.station == station) {
-      if (d > h.deformation) {
-        h.deformation = d;
-        h.crack_deformation = law.crack_deformation;
-        h.partner = static_cast<std::int16_t>(partner);
+/// This contact's history candidates are history[first, end): one per station, its largest.
+struct HistorySink {
+  std::vector<HistoryCandidate>& history;
+  std::size_t first;
+  void add(int station, double d, const PairLaw& law, int partner) {
+    for (std::size_t i = first; i < history.size(); ++i) {
+      HistoryCandidate& h = history[i];
+      if (h.station == station) {
+        if (d > h.deformation) {
+          h.deformation = d;
+          h.crack_deformation = law.crack_deformation;
+          h.partner = static_cast<std::int16_t>(partner);
+        }
+        return;
       }
-      return;
     }
+    history.push_back({station, d, law.crack_deformation, static_cast<std::int16_t>(partner)});
   }
-  if (out.history_count < static_cast<int>(out.history.size())) {
-    out.history[out.history_count++] = {station, d, law.crack_deformation,
-                                        static_cast<std::int16_t>(partner)};
-  }
-}
+};
 
 /// Elastic normal force (N) at each quadrature point; returns the tangent stiffness (N/m).
 struct NormalSums {
@@ -38,7 +40,7 @@ struct NormalSums {
 NormalSums line_law_forces(const State& state, const PlasticLaw& law_a, const PlasticLaw* law_b,
                            const ContactLaws& laws, const AxisQuadrature& q,
                            std::array<double, AxisQuadrature::kMaxPoints>& point_force,
-                           ContactResult& out) {
+                           HistorySink& history) {
   NormalSums sums;
   for (int i = 0; i < q.count; ++i) {
     const AxisPoint& p = q.points[i];
@@ -47,21 +49,23 @@ NormalSums line_law_forces(const State& state, const PlasticLaw& law_a, const Pl
     double f = 0.0, k = 0.0, e = 0.0;  // N/m, N/m^2, J/m
     if (law_b == nullptr) {
       // Plate / mesh: the stem takes the whole deformation.
-      f = ca.force(p.overlap, dmax_a);
-      k = ca.slope(p.overlap, dmax_a);
-      e = ca.stored_energy(p.overlap, dmax_a);
-      add_history(out, p.station_a, p.overlap, *laws.a, laws.partner_of_a);
+      const PlasticCurveSet::State s = ca.evaluate(p.overlap, dmax_a);
+      f = s.force;
+      k = s.slope;
+      e = s.energy;
+      history.add(p.station_a, p.overlap, *laws.a, laws.partner_of_a);
     } else {
-      // Stem pair: the overlap is shared in series, f_a(d_a) = f_b(d_b), d_a + d_b = delta.
+      // Stem pair: the overlap is shared in series, f_a(d_a) = f_b(d_b), d_a + d_b = delta;
+      // the series stiffness k_a k_b / (k_a + k_b).
       const double dmax_b = state.d_max[p.station_b];
       const PlasticCurveSet& cb = law_b->curves(state.damaged[p.station_b] != 0);
       const SeriesSplit split = split_overlap(ca, dmax_a, cb, dmax_b, p.overlap);
       f = split.force;
-      const double ka = ca.slope(split.d1, dmax_a), kb = cb.slope(split.d2, dmax_b);
+      const double ka = split.state1.slope, kb = split.state2.slope;
       k = (ka > 0.0 && kb > 0.0) ? ka * kb / (ka + kb) : 0.0;
-      e = ca.stored_energy(split.d1, dmax_a) + cb.stored_energy(split.d2, dmax_b);
-      add_history(out, p.station_a, split.d1, *laws.a, laws.partner_of_a);
-      add_history(out, p.station_b, split.d2, *laws.b, laws.partner_of_b);
+      e = split.state1.energy + split.state2.energy;
+      history.add(p.station_a, split.d1, *laws.a, laws.partner_of_a);
+      history.add(p.station_b, split.d2, *laws.b, laws.partner_of_b);
     }
     point_force[i] = f * p.weight;
     sums.force += point_force[i];
@@ -97,11 +101,24 @@ NormalSums point_law_force(const PointLaw& law, const AxisQuadrature& q,
 
 }  // namespace
 
+void apply_history(const std::vector<HistoryCandidate>& history, State& state) {
+  for (const HistoryCandidate& h : history) {
+    double& d_max = state.d_max[h.station];
+    std::int16_t& partner = state.d_max_partner[h.station];
+    if (h.deformation > d_max || (h.deformation == d_max && h.deformation > 0.0 && h.partner < partner)) {
+      d_max = h.deformation;
+      partner = h.partner;
+    }
+    if (h.deformation > h.crack_deformation) state.damaged[h.station] = 1;
+  }
+}
+
 void evaluate_contact(const Model& model, const State& state, int a, const PartnerMotion& partner,
                       const ContactLaws& laws, const AxisQuadrature& q, double dt,
-                      ContactResult& out) {
+                      ContactResult& out, std::vector<HistoryCandidate>& history) {
   out = ContactResult{};
   if (q.count == 0 || laws.a == nullptr || !laws.a->law) return;
+  HistorySink sink{history, history.size()};
   std::array<double, AxisQuadrature::kMaxPoints> point_force{};  // N per point
 
   NormalSums sums;
@@ -112,7 +129,7 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
       law_b = std::get_if<PlasticLaw>(laws.b->law.get());
       if (law_b == nullptr) law_b = &law_a;  // partner declared a point law: share a's curve
     }
-    sums = line_law_forces(state, law_a, law_b, laws, q, point_force, out);
+    sums = line_law_forces(state, law_a, law_b, laws, q, point_force, sink);
   } else {
     sums = std::visit(
         [&](const auto& law) -> NormalSums {

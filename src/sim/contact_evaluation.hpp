@@ -5,6 +5,7 @@
 // Werner–Haff friction at the force centroid.
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "sim/axis_quadrature.hpp"
 #include "sim/contact_matrix.hpp"
@@ -38,8 +39,6 @@ struct ContactResult {
   double elastic_power = 0.0;    // W absorbed by the elastic normal force (plastic work rate + dE)
   double damping_power = 0.0;    // W dissipated (>= 0)
   double friction_power = 0.0;   // W dissipated (>= 0)
-  int history_count = 0;
-  std::array<HistoryCandidate, 32> history;
 };
 
 struct ContactLaws {
@@ -50,9 +49,15 @@ struct ContactLaws {
 };
 
 /// Evaluates the contact of segment a with its partner from the quadrature points.
-/// `dt` (s) sets the automatic Werner–Haff viscosity.
+/// `dt` (s) sets the automatic Werner–Haff viscosity. Line laws append the deformation each
+/// touched history station reached (one entry per station, its largest) to `history`.
 void evaluate_contact(const Model& model, const State& state, int a, const PartnerMotion& partner,
                       const ContactLaws& laws, const AxisQuadrature& q, double dt,
-                      ContactResult& out);
+                      ContactResult& out, std::vector<HistoryCandidate>& history);
+
+/// Raises d_max (and its partner) and the damage flag of each station with the candidates.
+/// The result does not depend on the order of the candidates (largest deformation wins, ties
+/// go to the smaller partner index), so per-thread buffers can be applied in any order.
+void apply_history(const std::vector<HistoryCandidate>& history, State& state);
 
 }  // namespace stemsim

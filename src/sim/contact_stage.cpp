@@ -1,9 +1,9 @@
-#include "core/parallel.hpp"
 #include "sim/contact_stage.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "sim/axis_quadrature.hpp"
 #include "sim/broadphase.hpp"
 #include "sim/contact_evaluation.hpp"
@@ -21,7 +21,8 @@ struct CandidateContact {
   int b = -1;     // segment, or -1
   int link = -1;  // machine link, or -1
   ContactLaws laws;
-  int triangles_begin = 0, triangles_end = 0;  // mesh candidates in `triangles_` (link pairs)
+  int triangle_buffer = 0;                     // link pairs: which triangles_by_thread_ buffer
+  int triangles_begin = 0, triangles_end = 0;  // mesh candidates in that buffer
 };
 
 class DemContactStage final : public ContactStage {
@@ -51,8 +52,11 @@ class DemContactStage final : public ContactStage {
   std::vector<LinkLoad> link_loads_;
 
   std::vector<CandidateContact> contacts_;
-  std::vector<int> triangles_;  // candidate triangles of all link contacts, valid until rebuild
+  // Candidate triangles of the link contacts, per rebuilding thread, valid until the next rebuild.
+  std::vector<std::vector<int>> triangles_by_thread_;
+  std::vector<SegmentAxis> axes_;  // per segment, this step
   std::vector<ContactResult> results_;
+  std::vector<std::vector<HistoryCandidate>> history_by_thread_;  // this step's candidates
   std::vector<int> seg_offsets_, seg_entries_;  // per segment: 2 * contact + side
   double absorbed_elastic_work_ = 0.0;  // J, work absorbed by elastic normal forces
   double stored_elastic_energy_ = 0.0;  // J, now
@@ -80,11 +84,7 @@ DemContactStage::DemContactStage(const Model& model) {
     }
     link_loads_.assign(machine_->moving_links.size(), LinkLoad{});
   }
-  double r_min = 1e300;
-  for (double r : model.segments.radius) r_min = std::min(r_min, r);
-  // Verlet skin: half the smallest radius (m); pairs are re-found when anything moved by half.
-  const double skin = model.segments.size() > 0 ? 0.5 * r_min : 1e-3;
-  broadphase_ = std::make_unique<Broadphase>(model, std::move(link_boxes), skin);
+  broadphase_ = std::make_unique<Broadphase>(model, std::move(link_boxes), verlet_skin(model));
 }
 
 void DemContactStage::update_machine(State& state) {
@@ -96,46 +96,60 @@ void DemContactStage::update_machine(State& state) {
 }
 
 void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
-  contacts_.clear();
-  triangles_.clear();
-  std::vector<int> found;
   const auto& seg = model.segments;
+  contacts_.clear();
   if (matrix_) {
-    for (const SegmentPair& p : broadphase_->segment_pairs()) {
-      const int sa = seg.stem[p.a], sb = seg.stem[p.b];
-      const int ma = model.stems[sa].material, mb = model.stems[sb].material;
-      CandidateContact c;
-      c.a = p.a;
-      c.b = p.b;
-      c.laws.a = &matrix_->law(sa, mb);
-      c.laws.b = &matrix_->law(sb, ma);
-      c.laws.partner_of_a = mb;
-      c.laws.partner_of_b = ma;
-      if (!c.laws.a->law || !c.laws.b->law) continue;
-      contacts_.push_back(c);
-    }
-    for (const SegmentLinkPair& p : broadphase_->link_pairs()) {
-      if (!link_bvh_[p.link]) continue;
-      CandidateContact c;
-      c.a = p.segment;
-      c.link = p.link;
-      c.laws.partner_of_a = machine_->link_partner[p.link];
-      c.laws.a = &matrix_->law(seg.stem[p.segment], c.laws.partner_of_a);
-      if (!c.laws.a->law) continue;
-      // Candidate triangles near the segment, grown by the skin: until the next rebuild the
-      // segment and the link each move less than half the skin, so the list stays complete.
-      const Eigen::Isometry3d local_T_world = link_poses_[p.link].inverse();
-      const Vec3 half = state.orientation[p.segment] * Vec3(seg.half_length[p.segment], 0, 0);
-      const Vec3 e0 = local_T_world * (state.position[p.segment] - half);
-      const Vec3 e1 = local_T_world * (state.position[p.segment] + half);
-      const Vec3 r = Vec3::Constant(seg.radius[p.segment] + broadphase_->skin());
-      link_bvh_[p.link]->candidates(e0.cwiseMin(e1) - r, e0.cwiseMax(e1) + r, found);
-      if (found.empty()) continue;
-      c.triangles_begin = static_cast<int>(triangles_.size());
-      triangles_.insert(triangles_.end(), found.begin(), found.end());
-      c.triangles_end = static_cast<int>(triangles_.size());
-      contacts_.push_back(c);
-    }
+    // Stem pairs: the laws of both sides (a pair whose matrix entry has no law is dropped).
+    const auto& pairs = broadphase_->segment_pairs();
+    contacts_ = collect_in_index_order<CandidateContact>(
+        static_cast<long>(pairs.size()), [&](long k, std::vector<CandidateContact>& out) {
+          const SegmentPair& p = pairs[k];
+          const int sa = seg.stem[p.a], sb = seg.stem[p.b];
+          const int ma = model.stems[sa].material, mb = model.stems[sb].material;
+          CandidateContact c;
+          c.a = p.a;
+          c.b = p.b;
+          c.laws.a = &matrix_->law(sa, mb);
+          c.laws.b = &matrix_->law(sb, ma);
+          c.laws.partner_of_a = mb;
+          c.laws.partner_of_b = ma;
+          if (c.laws.a->law && c.laws.b->law) out.push_back(c);
+        });
+    // Link pairs with their candidate triangles near the segment, grown by the skin: until the
+    // next rebuild the segment and the link each move less than half the skin, so the list
+    // stays complete. Each thread keeps the triangles of its contacts in its own buffer.
+    const auto& link_pairs = broadphase_->link_pairs();
+    triangles_by_thread_.resize(
+        std::max<std::size_t>(triangles_by_thread_.size(), omp_get_max_threads()));
+    for (auto& t : triangles_by_thread_) t.clear();
+    auto link_contacts = collect_in_index_order<CandidateContact>(
+        static_cast<long>(link_pairs.size()),
+        [&](long k, std::vector<CandidateContact>& out) {
+          const SegmentLinkPair& p = link_pairs[k];
+          if (!link_bvh_[p.link]) return;
+          CandidateContact c;
+          c.a = p.segment;
+          c.link = p.link;
+          c.laws.partner_of_a = machine_->link_partner[p.link];
+          c.laws.a = &matrix_->law(seg.stem[p.segment], c.laws.partner_of_a);
+          if (!c.laws.a->law) return;
+          thread_local std::vector<int> found;
+          const Eigen::Isometry3d local_T_world = link_poses_[p.link].inverse();
+          const Vec3 half = state.orientation[p.segment] * Vec3(seg.half_length[p.segment], 0, 0);
+          const Vec3 e0 = local_T_world * (state.position[p.segment] - half);
+          const Vec3 e1 = local_T_world * (state.position[p.segment] + half);
+          const Vec3 r = Vec3::Constant(seg.radius[p.segment] + broadphase_->skin());
+          link_bvh_[p.link]->candidates(e0.cwiseMin(e1) - r, e0.cwiseMax(e1) + r, found);
+          if (found.empty()) return;
+          c.triangle_buffer = omp_get_thread_num();
+          std::vector<int>& buffer = triangles_by_thread_[c.triangle_buffer];
+          c.triangles_begin = static_cast<int>(buffer.size());
+          buffer.insert(buffer.end(), found.begin(), found.end());
+          c.triangles_end = static_cast<int>(buffer.size());
+          out.push_back(c);
+        },
+        kParallelMinItems / 8);
+    contacts_.insert(contacts_.end(), link_contacts.begin(), link_contacts.end());
   }
   // Per-segment rows of the contacts touching it, in contact order (deterministic gather).
   const std::size_t n = seg.size();
@@ -163,31 +177,42 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
   });
   const double step = model.time_step > 0.0 ? model.time_step : 1e-6;
   timer.time(Stage::Narrowphase, [&] {
+    compute_segment_axes(model, state, axes_);
     const auto count = static_cast<long>(contacts_.size());
-#pragma omp parallel if(count >= 256)
+    const int threads = count >= 256 ? omp_get_max_threads() : 1;
+    history_by_thread_.resize(std::max<std::size_t>(history_by_thread_.size(), threads));
+    for (auto& h : history_by_thread_) h.clear();
+#pragma omp parallel num_threads(threads) if(threads > 1)
     {
       AxisQuadrature q;
+      std::vector<HistoryCandidate>& history = history_by_thread_[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 64)
       for (long k = 0; k < count; ++k) {
         const CandidateContact& c = contacts_[k];
         PartnerMotion partner;
         if (c.b >= 0) {
-          stem_pair_quadrature(model, state, c.a, c.b, q);
+          stem_pair_quadrature(model, axes_, c.a, c.b, q);
+          if (q.count == 0) {
+            results_[k].active = false;
+            results_[k].elastic_energy = 0.0;
+            continue;
+          }
           partner.reference = state.position[c.b];
           partner.velocity = state.velocity[c.b];
           partner.angular_velocity = state.angular_velocity[c.b];
           partner.mass = model.segments.mass[c.b];
         } else {
           const Eigen::Isometry3d& pose = link_poses_[c.link];
-          const std::span<const int> triangles(triangles_.data() + c.triangles_begin,
-                                               triangles_.data() + c.triangles_end);
-          mesh_quadrature(model, state, c.a, link_bvh_[c.link]->mesh(), pose, triangles, q);
+          const std::vector<int>& buffer = triangles_by_thread_[c.triangle_buffer];
+          const std::span<const int> triangles(buffer.data() + c.triangles_begin,
+                                               buffer.data() + c.triangles_end);
+          mesh_quadrature(model, axes_[c.a], c.a, link_bvh_[c.link]->mesh(), pose, triangles, q);
           partner.reference = pose.translation();
           partner.velocity = link_velocity_[c.link];
           partner.angular_velocity = link_spin_[c.link];
           partner.mass = 0.0;
         }
-        evaluate_contact(model, state, c.a, partner, c.laws, q, step, results_[k]);
+        evaluate_contact(model, state, c.a, partner, c.laws, q, step, results_[k], history);
       }
     }
     gather(model, state, power);
@@ -239,16 +264,7 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
 
 void DemContactStage::update_history(const Model& model, State& state) {
   (void)model;
-  for (const ContactResult& r : results_) {
-    for (int i = 0; i < r.history_count; ++i) {
-      const HistoryCandidate& h = r.history[i];
-      if (h.deformation > state.d_max[h.station]) {
-        state.d_max[h.station] = h.deformation;
-        state.d_max_partner[h.station] = h.partner;
-      }
-      if (h.deformation > h.crack_deformation) state.damaged[h.station] = 1;
-    }
-  }
+  for (const auto& history : history_by_thread_) apply_history(history, state);
 }
 
 double DemContactStage::residual_deformation(const Model& model, const State& state,

@@ -71,6 +71,23 @@ TEST_P(PlasticBranch, SlopeIsTheDerivativeOfForce) {
   EXPECT_EQ(set.slope(0.5 * d_p, d_max), 0.0);
 }
 
+TEST_P(PlasticBranch, BranchEvaluationEqualsTheDirectOne) {
+  // evaluate(d, branch(d_max)) caches f_v(d_max) and d_p: the same state on every branch and
+  // on the virgin curve past d_max, including below the elastic limit and at d = 0.
+  const PlasticCurveSet set(example_virgin(), example_plasticity(GetParam()));
+  for (double d_max : {0.0, 4e-5, 3e-4, 1e-3}) {
+    const PlasticCurveSet::Branch b = set.branch(d_max);
+    EXPECT_EQ(set.zero_force_limit(b), set.zero_force_limit(d_max));
+    for (double frac : {-0.1, 0.0, 0.3, 0.5, 0.7, 0.999, 1.0, 1.3}) {
+      const double d = frac * std::max(d_max, 1e-4);
+      const PlasticCurveSet::State direct = set.evaluate(d, d_max), cached = set.evaluate(d, b);
+      EXPECT_EQ(cached.force, direct.force) << "d_max " << d_max << " d " << d;
+      EXPECT_EQ(cached.slope, direct.slope) << "d_max " << d_max << " d " << d;
+      EXPECT_EQ(cached.energy, direct.energy) << "d_max " << d_max << " d " << d;
+    }
+  }
+}
+
 TEST_P(PlasticBranch, StoredEnergyIsTheIntegralOfTheUnloadingBranch) {
   const PlasticCurveSet set(example_virgin(), example_plasticity(GetParam()));
   const double d_max = 9e-4, d_p = set.residual(d_max);

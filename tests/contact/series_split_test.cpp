@@ -49,6 +49,32 @@ TEST(SeriesSplit, DifferentStemsCarryEqualForces) {
       }
 }
 
+TEST(SeriesSplit, TwoUnloadingBranchesWithOneExponentMeetAtEqualForce) {
+  // Both parts on their unloading branches (the closed-form root): equal forces, the parts
+  // inside [d_p, d_max] on each side, states equal to the curve evaluated at each part.
+  for (double n_u : {1.0, 2.0, 1.5}) {
+    const PlasticCurveSet a = make_set(9e6, 600, 0.6, n_u);
+    const PlasticCurveSet b = make_set(2e7, 1500, 0.4, n_u);
+    const double dm1 = 8e-4, dm2 = 5e-4;
+    const double dp1 = a.residual(dm1), dp2 = b.residual(dm2);
+    int on_branches = 0;
+    for (double t : {0.05, 0.3, 0.6, 0.9, 0.99}) {
+      const double delta = dp1 + dp2 + t * ((dm1 - dp1) + (dm2 - dp2));
+      const SeriesSplit s = split_overlap(a, dm1, b, dm2, delta);
+      const double f1 = a.force(s.d1, dm1), f2 = b.force(s.d2, dm2);
+      EXPECT_NEAR(s.d1 + s.d2, delta, 1e-15 * delta);
+      EXPECT_NEAR(f1, f2, 1e-10 * f1) << "n_u " << n_u << " t " << t;
+      EXPECT_NEAR(s.force, f1, 1e-10 * f1);
+      EXPECT_GT(f1, 0.0);
+      const PlasticCurveSet::State e1 = a.evaluate(s.d1, dm1), e2 = b.evaluate(s.d2, dm2);
+      EXPECT_DOUBLE_EQ(s.state1.slope, e1.slope);
+      EXPECT_DOUBLE_EQ(s.state2.energy, e2.energy);
+      if (s.d1 > dp1 && s.d1 < dm1 && s.d2 > dp2 && s.d2 < dm2) ++on_branches;
+    }
+    EXPECT_GE(on_branches, 3) << "the cases must exercise both branches, n_u " << n_u;
+  }
+}
+
 TEST(SeriesSplit, SofterStemTakesMoreOfTheOverlap) {
   const PlasticCurveSet soft = make_set(4e6, 300, 0.5, 1.0);
   const PlasticCurveSet stiff = make_set(2e7, 1500, 0.7, 3.0);
