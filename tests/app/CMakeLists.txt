@@ -1,5 +1,4 @@
 add_executable(app_tests cli_test.cpp)
-target_link_libraries(app_tests PRIVATE stemsim_app GTest::gtest_main)
-target_compile_definitions(app_tests PRIVATE STEMSIM_BINARY="$<TARGET_FILE:stemsim>")
+target_link_libraries(app_tests PRIVATE stemsim_app stemsim_test_support GTest::gtest_main)
 add_dependencies(app_tests stemsim)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)

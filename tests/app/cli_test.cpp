@@ -2,57 +2,29 @@
 // bit-identical results for identical scenarios and seeds.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "temp_dir.hpp"
+#include "text_file.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run(const std::string& args) {
-  const std::string cmd = std::string(STEMSIM_BINARY) + " " + args + " 2>&1";
-  CommandResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using stemsim::test::CliResult;
+using stemsim::test::read_text;
+using stemsim::test::run_stemsim;
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("stemsim_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p;
+    return dir_.write(name, text);
   }
-  fs::path dir_;
+  stemsim::test::TempDir dir_{"cli"};
 };
 
 // A bed of short stems with distributed diameters falling onto each other (stem-stem contact
@@ -91,7 +63,7 @@ output:
 )";
 
 TEST_F(Cli, VersionPrintsTheVersion) {
-  const CommandResult r = run("--version");
+  const CliResult r = run_stemsim("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("stemsim 0."), std::string::npos) << r.output;
 }
@@ -99,27 +71,31 @@ TEST_F(Cli, VersionPrintsTheVersion) {
 TEST_F(Cli, SameScenarioAndSeedGiveBitIdenticalStemsCsv) {
   const fs::path sc = write("bed.yaml", kFallingBed);
   const fs::path a = dir_ / "a", b = dir_ / "b", c = dir_ / "c", t2 = dir_ / "t2";
-  ASSERT_EQ(run(sc.string() + " --quiet --out " + a.string()).exit_code, 2);  // no subcommand
-  ASSERT_EQ(run("run " + sc.string() + " --quiet --threads 1 --out " + a.string()).exit_code, 0);
-  ASSERT_EQ(run("run " + sc.string() + " --quiet --threads 1 --out " + b.string()).exit_code, 0);
-  ASSERT_EQ(run("run " + sc.string() + " --quiet --threads 2 --out " + t2.string()).exit_code, 0);
-  ASSERT_EQ(run("run " + sc.string() + " --quiet --threads 1 --set simulation.seed=8 --out " +
-                c.string())
+  // No subcommand.
+  ASSERT_EQ(run_stemsim(sc.string() + " --quiet --out " + a.string()).exit_code, 2);
+  ASSERT_EQ(
+      run_stemsim("run " + sc.string() + " --quiet --threads 1 --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_stemsim("run " + sc.string() + " --quiet --threads 1 --out " + b.string()).exit_code, 0);
+  ASSERT_EQ(
+      run_stemsim("run " + sc.string() + " --quiet --threads 2 --out " + t2.string()).exit_code, 0);
+  ASSERT_EQ(run_stemsim("run " + sc.string() +
+                        " --quiet --threads 1 --set simulation.seed=8 --out " + c.string())
                 .exit_code,
             0);
-  const std::string first = read_file(a / "stems.csv");
+  const std::string first = read_text(a / "stems.csv");
   ASSERT_GT(first.size(), 100u);
-  EXPECT_EQ(first, read_file(b / "stems.csv"));
-  EXPECT_EQ(first, read_file(t2 / "stems.csv"));  // and across thread counts
-  EXPECT_NE(first, read_file(c / "stems.csv"));   // another seed draws other stems
+  EXPECT_EQ(first, read_text(b / "stems.csv"));
+  EXPECT_EQ(first, read_text(t2 / "stems.csv"));  // and across thread counts
+  EXPECT_NE(first, read_text(c / "stems.csv"));   // another seed draws other stems
 }
 
 TEST_F(Cli, RunWritesSummaryWithEnergyBalanceAndStageTimes) {
   const fs::path sc = write("bed.yaml", kFallingBed);
   const fs::path out = dir_ / "out";
-  const CommandResult r = run("run " + sc.string() + " --quiet --out " + out.string());
+  const CliResult r = run_stemsim("run " + sc.string() + " --quiet --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
   EXPECT_EQ(summary["scenario"], "falling-bed");
   EXPECT_GT(summary["steps"].get<double>(), 0);
   EXPECT_LE(summary["time_step"].get<double>(), summary["time_step_limit"].get<double>());
@@ -134,7 +110,7 @@ TEST_F(Cli, RunWritesSummaryWithEnergyBalanceAndStageTimes) {
 
 TEST_F(Cli, MalformedYamlNamesFileAndLineWithExitCode2) {
   const fs::path sc = write("broken.yaml", "name: x\nstems: [\n  {material: a\n");
-  const CommandResult r = run("check " + sc.string());
+  const CliResult r = run_stemsim("check " + sc.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("broken.yaml:"), std::string::npos) << r.output;
 }
@@ -143,7 +119,7 @@ TEST_F(Cli, UnknownKeyNamesFileLineAndKey) {
   std::string text = kFallingBed;
   text.replace(text.find("  seed: 7"), 9, "  seeed: 7");
   const fs::path sc = write("typo.yaml", text);
-  const CommandResult r = run("run " + sc.string() + " --out " + (dir_ / "o").string());
+  const CliResult r = run_stemsim("run " + sc.string() + " --out " + (dir_ / "o").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("typo.yaml:28"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("simulation.seeed"), std::string::npos) << r.output;
@@ -152,7 +128,7 @@ TEST_F(Cli, UnknownKeyNamesFileLineAndKey) {
 
 TEST_F(Cli, TimeStepAboveStableLimitIsRefusedWithTheLimit) {
   const fs::path sc = write("bed.yaml", kFallingBed);
-  const CommandResult r = run("check " + sc.string() + " --set simulation.time_step=1e-3");
+  const CliResult r = run_stemsim("check " + sc.string() + " --set simulation.time_step=1e-3");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("simulation.time_step"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("stable limit"), std::string::npos) << r.output;
@@ -162,7 +138,7 @@ TEST_F(Cli, RegressFailsWhenAnExpectationFails) {
   std::string text = kFallingBed;
   text += "expect:\n  - {metric: steps, value: 1, rel_tol: 0.01}\n";
   const fs::path sc = write("expect.yaml", text);
-  const CommandResult r = run("regress " + sc.string() + " --out " + (dir_ / "r").string());
+  const CliResult r = run_stemsim("regress " + sc.string() + " --out " + (dir_ / "r").string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL falling-bed: steps"), std::string::npos) << r.output;
 }

@@ -11,10 +11,8 @@ add_executable(contact_sim_tests
   motion_profile_run_test.cpp
   bad_urdf_cli_test.cpp
   thread_determinism_test.cpp)
-target_link_libraries(contact_sim_tests PRIVATE stemsim_app GTest::gtest_main)
+target_link_libraries(contact_sim_tests PRIVATE stemsim_app stemsim_test_support GTest::gtest_main)
 target_compile_definitions(contact_sim_tests PRIVATE
-  STEMSIM_BINARY="$<TARGET_FILE:stemsim>"
-  STEMSIM_SOURCE_DIR="${STEMSIM_SOURCE_DIR}"
   CONTACT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 if(STEMSIM_SANITIZE)
   # Shorter runs under the sanitizers (about 10x slower).

@@ -18,11 +18,10 @@ struct BadInput {
 };
 
 BadInput run_bad(const std::string& scenario) {
-  ScratchDir dir("bad-urdf");
+  TempDir dir("bad-urdf");
   BadInput b;
-  b.result = run_stemsim(
-      {"run", (data_dir() / scenario).string(), "--out", (dir / "out").string(), "--quiet"},
-      dir.path());
+  b.result = run_stemsim_args(
+      {"run", (data_dir() / scenario).string(), "--out", (dir / "out").string(), "--quiet"});
   b.wrote_outputs = fs::exists(dir / "out" / "summary.json");
   return b;
 }
@@ -62,8 +61,7 @@ TEST(BadUrdfCli, UnknownJointInMotionNamesTheScenarioKeyAndTheKnownJoints) {
 
 TEST(BadUrdfCli, CheckRejectsTheSameInputsWithCode2) {
   for (const char* scenario : {"malformed-urdf.yaml", "missing-mesh.yaml", "unknown-joint.yaml"}) {
-    ScratchDir dir("bad-urdf-check");
-    const CliResult r = run_stemsim({"check", (data_dir() / scenario).string()}, dir.path());
+    const CliResult r = run_stemsim_args({"check", (data_dir() / scenario).string()});
     EXPECT_EQ(r.exit_code, 2) << scenario;
     EXPECT_NE(r.err.find("error: "), std::string::npos) << scenario << ": " << r.err;
   }

@@ -47,7 +47,7 @@ const Analytic kCrank = {
 /// Returns the recorded positions.
 std::vector<double> expect_sensor_positions(const std::string& scenario, const Analytic& analytic,
                                             double travel) {
-  ScratchDir out("motion");
+  TempDir out("motion");
   const Scenario sc = read_scenario(data_dir() / scenario);
   RunOptions options;
   options.out_dir = out.path();

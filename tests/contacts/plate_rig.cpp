@@ -63,7 +63,7 @@ output:
 
 PlateContact plate_contact(const std::string& law, int nx, int ny, const Vec3& centre,
                            const Vec3& direction) {
-  ScratchDir dir("plate");
+  TempDir dir("plate");
   write_plate_obj(dir / "plate.obj", kPlateSize, nx, ny);
   write_text(dir / "flat-plate.urdf", kUrdf);
   const Vec3 start = centre - 0.5 * kStemLength * direction;

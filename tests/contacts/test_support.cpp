@@ -1,44 +1,13 @@
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 namespace stemsim::test {
 
 namespace fs = std::filesystem;
-
-ScratchDir::ScratchDir(const std::string& name) {
-  static std::atomic<int> counter{0};
-  path_ = fs::temp_directory_path() / ("stemsim-ctests-" + name + "-" + std::to_string(::getpid()) +
-                                       "-" + std::to_string(counter++));
-  fs::remove_all(path_);
-  fs::create_directories(path_);
-}
-
-ScratchDir::~ScratchDir() {
-  std::error_code ignored;
-  fs::remove_all(path_, ignored);
-}
-
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out) ADD_FAILURE() << "cannot write " << file;
-}
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) ADD_FAILURE() << "cannot read " << file;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<double> CsvTable::column(const std::string& name) const {
   for (std::size_t c = 0; c < header.size(); ++c) {
@@ -70,27 +39,6 @@ CsvTable read_csv(const fs::path& file) {
   return t;
 }
 
-namespace {
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-}  // namespace
-
-CliResult run_stemsim(const std::vector<std::string>& args, const fs::path& scratch) {
-  std::string command = quoted(STEMSIM_BINARY);
-  for (const std::string& a : args) command += " " + quoted(a);
-  const fs::path out = scratch / "cli-stdout.txt", err = scratch / "cli-stderr.txt";
-  command += " >" + quoted(out.string()) + " 2>" + quoted(err.string());
-  const int status = std::system(command.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
-
 void write_plate_obj(const fs::path& file, double size, int nx, int ny) {
   std::ostringstream obj;
   obj.precision(17);
@@ -111,7 +59,6 @@ void write_plate_obj(const fs::path& file, double size, int nx, int ny) {
   write_text(file, obj.str());
 }
 
-fs::path source_dir() { return STEMSIM_SOURCE_DIR; }
 fs::path data_dir() { return CONTACT_TEST_DATA; }
 
 }  // namespace stemsim::test

@@ -1,29 +1,16 @@
 #pragma once
-// Helpers shared by the contact and machine tests: scratch folders, files, CSV tables, the
-// stemsim binary, and generated plate meshes.
+// Helpers of the contact tests: CSV tables, generated plate meshes, this folder's data (with the
+// support library's TempDir, text files, run_stemsim_args and source_dir).
 #include <filesystem>
-#include <map>
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
+#include "repo_paths.hpp"
+#include "temp_dir.hpp"
+#include "text_file.hpp"
+
 namespace stemsim::test {
-
-/// A fresh folder under the system temp dir, removed when the object dies.
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& name);
-  ~ScratchDir();
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& rel) const { return path_ / rel; }
-
- private:
-  std::filesystem::path path_;
-};
-
-void write_text(const std::filesystem::path& file, const std::string& text);
-std::string read_text(const std::filesystem::path& file);
 
 /// A numeric CSV file with a header row (sensors.csv, stems.csv).
 struct CsvTable {
@@ -34,21 +21,12 @@ struct CsvTable {
 };
 CsvTable read_csv(const std::filesystem::path& file);
 
-/// Result of running the stemsim binary.
-struct CliResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-/// Runs `stemsim <args>` (args are shell-quoted here) with stdout and stderr captured.
-CliResult run_stemsim(const std::vector<std::string>& args, const std::filesystem::path& scratch);
-
 /// Writes an OBJ plate in the plane z = 0, x and y in [-size/2, size/2] (m), normal +z, as an
 /// nx x ny grid of rectangles split along their (lo, lo)-(hi, hi) diagonal: 2 nx ny triangles
 /// with shared vertices.
 void write_plate_obj(const std::filesystem::path& file, double size, int nx, int ny);
 
-/// The shipped data (machines/, meshes/) and this folder's data/.
-std::filesystem::path source_dir();
+/// This folder's data/.
 std::filesystem::path data_dir();
 
 /// True in the sanitizer build, where runs are shortened.

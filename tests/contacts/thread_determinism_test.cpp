@@ -10,7 +10,7 @@ namespace stemsim::test {
 namespace {
 
 TEST(ThreadDeterminism, OneAndTwoThreadsGiveBitIdenticalOutputs) {
-  ScratchDir dir("determinism");
+  TempDir dir("determinism");
   const std::string scenario = (data_dir() / "press-bed.yaml").string();
   // About 50 steps (5 under the sanitizers), a record every 10 (every step).
   const std::string duration = kSanitized ? "1e-05" : "0.0001";
@@ -18,10 +18,9 @@ TEST(ThreadDeterminism, OneAndTwoThreadsGiveBitIdenticalOutputs) {
   std::string files[2][2];
   for (int threads = 1; threads <= 2; ++threads) {
     const std::string out = (dir / ("out" + std::to_string(threads))).string();
-    const CliResult r =
-        run_stemsim({"run", scenario, "--out", out, "--threads", std::to_string(threads), "--quiet",
-                     "--set", "simulation.duration=" + duration, "--set", "output.every=" + every},
-                    dir.path());
+    const CliResult r = run_stemsim_args(
+        {"run", scenario, "--out", out, "--threads", std::to_string(threads), "--quiet", "--set",
+         "simulation.duration=" + duration, "--set", "output.every=" + every});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     files[threads - 1][0] = read_text(dir / ("out" + std::to_string(threads)) / "stems.csv");
     files[threads - 1][1] = read_text(dir / ("out" + std::to_string(threads)) / "sensors.csv");

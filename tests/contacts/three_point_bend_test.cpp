@@ -39,7 +39,7 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 TEST(ThreePointBend, NoseForceSlopeIs48EIOverLCubed) {
-  ScratchDir out("three-point-bend");
+  TempDir out("three-point-bend");
   std::vector<std::string> overrides = {"output.vtk=false"};
   // Under the sanitizers (~100x slower) only the first 0.02 mm: too short for the slope.
   if (kSanitized)

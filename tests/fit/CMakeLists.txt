@@ -8,9 +8,8 @@ if(TARGET stemsim_fit)
     fit_recovery_test.cpp
     params_roundtrip_test.cpp
     fit_cli_test.cpp)
-  target_link_libraries(fit_tests PRIVATE stemsim_fit stemsim_scenario GTest::gtest_main
-    GTest::gmock)
-  target_compile_definitions(fit_tests PRIVATE STEMSIM_BINARY="$<TARGET_FILE:stemsim>")
+  target_link_libraries(fit_tests PRIVATE stemsim_fit stemsim_scenario stemsim_test_support
+    GTest::gtest_main GTest::gmock)
   add_dependencies(fit_tests stemsim)
   gtest_discover_tests(fit_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -6,6 +6,7 @@ if(TARGET stemsim_machine)
     shipped_machines_test.cpp
     kinematics_test.cpp
     motion_profile_test.cpp)
-  target_link_libraries(machine_tests PRIVATE stemsim_machine GTest::gtest_main)
+  target_link_libraries(machine_tests PRIVATE stemsim_machine stemsim_test_support
+    GTest::gtest_main)
   gtest_discover_tests(machine_tests)
 endif()

@@ -1,30 +1,8 @@
 #include "test_support.hpp"
 
-#include <unistd.h>
-
-#include <fstream>
-#include <stdexcept>
+#include <string>
 
 namespace stemsim::test {
-
-ScratchDir::ScratchDir(const std::string& name)
-    : path_(std::filesystem::temp_directory_path() /
-            ("stemsim-machine-" + name + "-" + std::to_string(::getpid()))) {
-  std::filesystem::remove_all(path_);
-  std::filesystem::create_directories(path_);
-}
-
-ScratchDir::~ScratchDir() {
-  std::error_code ignored;
-  std::filesystem::remove_all(path_, ignored);
-}
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-}
 
 void write_ascii_stl_box(const std::filesystem::path& file, const Vec3& lo, const Vec3& hi) {
   auto corner = [&](int bits) {
@@ -51,7 +29,5 @@ void write_ascii_stl_box(const std::filesystem::path& file, const Vec3& lo, cons
   text += "endsolid box\n";
   write_text(file, text);
 }
-
-std::filesystem::path source_dir() { return STEMSIM_SOURCE_DIR; }
 
 }  // namespace stemsim::test

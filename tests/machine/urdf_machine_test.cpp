@@ -42,7 +42,7 @@ InputError expect_input_error(F&& load) {
 }
 
 TEST(LoadUrdf, RelativeMeshPathsResolveFromTheUrdfFolderAndScaleApplies) {
-  test::ScratchDir dir("relative");
+  test::TempDir dir("relative");
   test::write_ascii_stl_box(dir / "meshes/unit.stl", Vec3(0, 0, 0), Vec3(1, 1, 1));
   test::write_text(dir / "robot/m.urdf",
                    robot(mesh_link("base", "../meshes/unit.stl", "0.001 0.002 0.003") +
@@ -61,7 +61,7 @@ TEST(LoadUrdf, RelativeMeshPathsResolveFromTheUrdfFolderAndScaleApplies) {
 }
 
 TEST(LoadUrdf, PackageUrlsUseThePackageMapOrTheUrdfFoldersSibling) {
-  test::ScratchDir dir("package");
+  test::TempDir dir("package");
   test::write_ascii_stl_box(dir / "elsewhere/parts/a.stl", Vec3(0, 0, 0), Vec3(2, 2, 2));
   test::write_ascii_stl_box(dir / "sibling/b.stl", Vec3(0, 0, 0), Vec3(3, 3, 3));
   test::write_text(dir / "robot/m.urdf",
@@ -86,7 +86,7 @@ TEST(LoadUrdf, ResolveMeshPathForms) {
 }
 
 TEST(LoadUrdf, PrimitivesOriginsVisualFallbackAndLinksWithoutGeometry) {
-  test::ScratchDir dir("primitives");
+  test::TempDir dir("primitives");
   const std::string body =
       "  <link name=\"base\"/>\n"
       "  <link name=\"top\">\n"
@@ -134,7 +134,7 @@ TEST(LoadUrdf, PrimitivesOriginsVisualFallbackAndLinksWithoutGeometry) {
 }
 
 TEST(LoadUrdfErrors, MalformedXmlNamesFileLineAndReason) {
-  test::ScratchDir dir("malformed");
+  test::TempDir dir("malformed");
   const auto file = dir / "bad.urdf";
   test::write_text(file,
                    "<?xml version=\"1.0\"?>\n<robot name=\"x\">\n  <link name=\"a\">\n"
@@ -148,7 +148,7 @@ TEST(LoadUrdfErrors, MalformedXmlNamesFileLineAndReason) {
 }
 
 TEST(LoadUrdfErrors, MissingMeshNamesUrdfLinkElementAndPath) {
-  test::ScratchDir dir("missing-mesh");
+  test::TempDir dir("missing-mesh");
   const auto file = dir / "m.urdf";
   test::write_ascii_stl_box(dir / "ok.stl", Vec3(0, 0, 0), Vec3(1, 1, 1));
   test::write_text(
@@ -163,7 +163,7 @@ TEST(LoadUrdfErrors, MissingMeshNamesUrdfLinkElementAndPath) {
 }
 
 TEST(LoadUrdfErrors, ZeroAxisNamesTheJointAxis) {
-  test::ScratchDir dir("zero-axis");
+  test::TempDir dir("zero-axis");
   const auto file = dir / "m.urdf";
   std::string slide = kSlide;
   slide.replace(slide.find("0 0 2"), 5, "0 0 0");
@@ -178,7 +178,7 @@ TEST(LoadUrdfErrors, ZeroAxisNamesTheJointAxis) {
 }
 
 TEST(LoadUrdfErrors, UrdfdomRejectionCarriesItsReasonAndElement) {
-  test::ScratchDir dir("no-limit");
+  test::TempDir dir("no-limit");
   const auto file = dir / "m.urdf";
   std::string slide = kSlide;
   slide.erase(slide.find("    <limit"), slide.find("  </joint>") - slide.find("    <limit"));

@@ -27,7 +27,7 @@ bool closed_and_consistent(const WeldedMesh& mesh) {
 }
 
 TEST(LoadMesh, AsciiStlCubeWeldsToEightVerticesAndTwelveTriangles) {
-  test::ScratchDir dir("cube");
+  test::TempDir dir("cube");
   test::write_ascii_stl_box(dir / "cube.stl", Vec3(0, 0, 0), Vec3(1, 1, 1));
   const WeldedMesh cube = load_mesh(dir / "cube.stl");
   EXPECT_EQ(cube.vertices.size(), 8u);
@@ -37,7 +37,7 @@ TEST(LoadMesh, AsciiStlCubeWeldsToEightVerticesAndTwelveTriangles) {
 }
 
 TEST(LoadMesh, ScaleMultipliesEachAxis) {
-  test::ScratchDir dir("scale");
+  test::TempDir dir("scale");
   test::write_ascii_stl_box(dir / "box.stl", Vec3(-1, -2, 0), Vec3(1, 2, 3));
   const WeldedMesh box = load_mesh(dir / "box.stl", Vec3(0.001, 0.01, 0.1));
   const auto [lo, hi] = bounds(box);
@@ -71,7 +71,7 @@ TEST(LoadMesh, MissingFileIsAnInputErrorNamingTheFile) {
 }
 
 TEST(LoadMesh, EmptyFileIsAnInputError) {
-  test::ScratchDir dir("empty");
+  test::TempDir dir("empty");
   test::write_text(dir / "empty.stl", "");
   EXPECT_THROW(load_mesh(dir / "empty.stl"), InputError);
 }

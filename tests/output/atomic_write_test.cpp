@@ -25,7 +25,7 @@ std::vector<std::string> folder_listing(const std::filesystem::path& dir) {
 }
 
 TEST(AtomicWrite, WritersLeaveOnlyTheirFiles) {
-  test::ScratchDir dir("atomic");
+  test::TempDir dir("atomic");
   SegmentRecord r;
   r.p1 = Vec3(0.005, 0, 0);
   write_stems_csv(dir.path() / "stems.csv", {r});
@@ -52,7 +52,7 @@ void expect_error_naming(const std::function<void(const std::filesystem::path&)>
 }
 
 TEST(AtomicWrite, MissingFolderThrowsNamingThePath) {
-  test::ScratchDir dir("missing");
+  test::TempDir dir("missing");
   const auto missing = dir.path() / "no_such_folder";
   expect_error_naming([](const auto& p) { write_stems_csv(p, {}); }, missing / "stems.csv");
   expect_error_naming([](const auto& p) { SensorLog({"a"}).write(p); }, missing / "sensors.csv");

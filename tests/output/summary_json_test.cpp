@@ -68,7 +68,7 @@ TEST(SummaryJson, DerivedNumbers) {
 }
 
 TEST(SummaryJson, WrittenFileParsesBackPrettyPrinted) {
-  test::ScratchDir dir("summary");
+  test::TempDir dir("summary");
   Summary s = example();
   s.expect.push_back(
       evaluate_expectation(summary_to_json(s), "peak_force.top_plate", 12.0, 0.05, 0.0));

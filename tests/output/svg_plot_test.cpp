@@ -64,13 +64,13 @@ PlotSpec force_plot() {
 }
 
 TEST(SvgPlot, IsWellFormedXmlWithTitleLabelsSeriesAndLegend) {
-  test::ScratchDir dir("svg");
+  test::TempDir dir("svg");
   const std::string svg = svg_line_plot(force_plot());
   write_svg(dir.path() / "force.svg", svg);
-  int code = 0;
-  const std::string out =
-      test::run_command(test::reader_command("svg", dir.path() / "force.svg"), code);
-  ASSERT_EQ(code, 0) << out;
+  const test::CliResult r =
+      test::run_command(test::reader_command("svg", dir.path() / "force.svg"));
+  const std::string& out = r.output;
+  ASSERT_EQ(r.exit_code, 0) << out;
   // One polyline for "fitted", two for "unload" (split at the NaN), none for markers.
   EXPECT_NE(out.find("svg ok title=top_plate: force vs displacement <F & x> polylines=3"),
             std::string::npos)
@@ -105,12 +105,12 @@ TEST(SvgPlot, LegendAvoidsTheData) {
 }
 
 TEST(SvgPlot, EmptyPlotIsStillValid) {
-  test::ScratchDir dir("svg_empty");
+  test::TempDir dir("svg_empty");
   write_svg(dir.path() / "empty.svg", svg_line_plot(PlotSpec{}));
-  int code = 0;
-  const std::string out =
-      test::run_command(test::reader_command("svg", dir.path() / "empty.svg"), code);
-  EXPECT_EQ(code, 0) << out;
+  const test::CliResult r =
+      test::run_command(test::reader_command("svg", dir.path() / "empty.svg"));
+  const std::string& out = r.output;
+  EXPECT_EQ(r.exit_code, 0) << out;
 }
 
 TEST(SvgPlot, SeriesWithUnequalLengthsIsRejected) {

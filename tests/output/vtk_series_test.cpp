@@ -60,10 +60,10 @@ std::vector<std::map<std::string, std::string>> parse_reader_output(const std::s
 // Runs the reader; returns false (test skipped) when the system python has no vtk.
 bool read_series(const std::filesystem::path& dir,
                  std::vector<std::map<std::string, std::string>>& rows) {
-  int code = 0;
-  const std::string out = test::run_command(test::reader_command("series", dir), code);
-  if (code == 3 && out.find("NO_VTK") != std::string::npos) return false;
-  EXPECT_EQ(code, 0) << out;
+  const test::CliResult r = test::run_command(test::reader_command("series", dir));
+  const std::string& out = r.output;
+  if (r.exit_code == 3 && out.find("NO_VTK") != std::string::npos) return false;
+  EXPECT_EQ(r.exit_code, 0) << out;
   rows = parse_reader_output(out);
   return true;
 }
@@ -79,7 +79,7 @@ std::pair<double, double> range_of(const std::string& text) {
 std::pair<double, double> range(double lo, double hi) { return {lo, hi}; }
 
 TEST(VtkSeries, TwoFramesReadBackByVtk) {
-  test::ScratchDir dir("vtk");
+  test::TempDir dir("vtk");
   VtkSeries series(dir.path());
   EXPECT_EQ(series.directory(), dir.path() / "vtk");
 
@@ -127,7 +127,7 @@ TEST(VtkSeries, TwoFramesReadBackByVtk) {
 }
 
 TEST(VtkSeries, EmptyFrameIsStillReadable) {
-  test::ScratchDir dir("vtk_empty");
+  test::TempDir dir("vtk_empty");
   VtkSeries series(dir.path());
   series.write_frame(0.5, {}, {});
   std::vector<std::map<std::string, std::string>> rows;

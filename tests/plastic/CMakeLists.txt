@@ -8,10 +8,8 @@ if(TARGET stemsim_app AND TARGET stemsim)
     damage_test.cpp
     bad_parameters_test.cpp
     plastic_outputs_test.cpp)
-  target_link_libraries(plastic_sim_tests PRIVATE stemsim_app GTest::gtest_main)
-  target_compile_definitions(plastic_sim_tests PRIVATE
-    STEMSIM_SOURCE_DIR="${STEMSIM_SOURCE_DIR}"
-    STEMSIM_BINARY="$<TARGET_FILE:stemsim>")
+  target_link_libraries(plastic_sim_tests PRIVATE stemsim_app stemsim_test_support
+    GTest::gtest_main)
   if(STEMSIM_SANITIZE)
     # Shorter runs under the sanitizers (Debug + ASan is about 35x slower than Release).
     target_compile_definitions(plastic_sim_tests PRIVATE PLASTIC_TESTS_SANITIZED=1)

@@ -3,46 +3,23 @@
 // lambda_p outside [0, 1), unload_exponent <= 0, d_touch larger than the diameter.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 
+#include "cli_runner.hpp"
 #include "plastic_fixture.hpp"
+#include "temp_dir.hpp"
+#include "text_file.hpp"
 
 namespace stemsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CliResult run_cli(const std::string& args) {
-  const std::string command = std::string(STEMSIM_BINARY) + " " + args + " 2>&1";
-  CliResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::CliResult;
+using test::read_text;
+using test::run_stemsim;
 
 const std::string kShipped = "machines/plate-press/single-stem-plate.yaml";
 const std::string kTable = "tests/plastic/data/plate-table.yaml";
@@ -70,8 +47,8 @@ TEST(BadPlasticParameters, RefusedByCheckWithExitCode2NamingTheKey) {
   };
   for (const BadOverride& c : cases) {
     const std::string key = kSteel + c.key;
-    const CliResult r = run_cli("check " + test::source_path(c.scenario).string() + " --set " +
-                                key + "=" + c.value);
+    const CliResult r = run_stemsim("check " + test::source_path(c.scenario).string() +
+                                    " --set " + key + "=" + c.value);
     EXPECT_EQ(r.exit_code, 2) << key << "=" << c.value << "\n" << r.output;
     EXPECT_NE(r.output.find("key '" + key + "'"), std::string::npos)
         << key << "=" << c.value << "\n" << r.output;
@@ -79,22 +56,20 @@ TEST(BadPlasticParameters, RefusedByCheckWithExitCode2NamingTheKey) {
   }
 }
 
-/// A copy of the shipped plate scenario in a temporary folder whose wheat-steel params file
-/// has `line` replaced by `replacement`.
-fs::path bad_params_copy(const std::string& name, const std::string& line,
+/// A copy of the shipped plate scenario in `dir` whose wheat-steel params file has `line`
+/// replaced by `replacement`.
+fs::path bad_params_copy(const test::TempDir& dir, const std::string& line,
                          const std::string& replacement) {
-  const fs::path dir = fs::temp_directory_path() / ("stemsim-plastic-" + name);
-  fs::create_directories(dir);
   const fs::path shipped = test::source_path("machines/plate-press");
   std::string scenario = read_text(shipped / "single-stem-plate.yaml");
   scenario = std::regex_replace(scenario, std::regex("machine: plate-press.urdf"),
                                 "machine: " + (shipped / "plate-press.urdf").string());
-  std::ofstream(dir / "single-stem-plate.yaml") << scenario;
+  dir.write("single-stem-plate.yaml", scenario);
   std::string steel = read_text(shipped / "wheat-steel.yaml");
   const auto at = steel.find(line);
   EXPECT_NE(at, std::string::npos) << line;
   if (at != std::string::npos) steel.replace(at, line.size(), replacement);
-  std::ofstream(dir / "wheat-steel.yaml") << steel;
+  dir.write("wheat-steel.yaml", steel);
   fs::copy_file(shipped / "wheat-wheat.yaml", dir / "wheat-wheat.yaml",
                 fs::copy_options::overwrite_existing);
   return dir / "single-stem-plate.yaml";
@@ -116,11 +91,12 @@ TEST(BadPlasticParameters, ParamsFileErrorsNameTheFileLineAndKey) {
        "loading.table.force_per_length.2", 6},
   };
   for (const Case& c : cases) {
-    const fs::path scenario = bad_params_copy(c.name, c.line, c.replacement);
+    const test::TempDir dir("plastic-" + c.name);
+    const fs::path scenario = bad_params_copy(dir, c.line, c.replacement);
     const fs::path out = scenario.parent_path() / "out";
-    fs::remove_all(out);
     // `run` refuses it before writing anything.
-    const CliResult r = run_cli("run " + scenario.string() + " --quiet --out " + out.string());
+    const CliResult r =
+        run_stemsim("run " + scenario.string() + " --quiet --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << c.name << "\n" << r.output;
     const std::string where = (scenario.parent_path() / "wheat-steel.yaml").string() + ":" +
                               std::to_string(c.file_line) + ":";

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "contact/plastic_law.hpp"
+#include "repo_paths.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/scenario_reader.hpp"
 #include "sim/model_builder.hpp"
@@ -21,10 +22,6 @@ constexpr bool kSanitized = true;
 #else
 constexpr bool kSanitized = false;
 #endif
-
-inline std::filesystem::path source_path(const std::string& relative) {
-  return std::filesystem::path(STEMSIM_SOURCE_DIR) / relative;
-}
 
 /// A scenario of tests/plastic/data (or any repository path) with `--set` overrides.
 inline Scenario load_scenario(const std::string& relative,

@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
 #include "app/run_scenario.hpp"
 #include "plastic_fixture.hpp"
+#include "temp_dir.hpp"
 
 namespace stemsim {
 namespace {
@@ -44,8 +46,10 @@ std::vector<double> point_data(const std::string& vtp, const std::string& name) 
 class PlasticOutputs : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    out_ = fs::temp_directory_path() / "stemsim-plastic-outputs";
-    fs::remove_all(out_);
+    // A folder of this process: ctest -j runs each test of this suite in its own process,
+    // each repeating this run; a shared folder let one process delete another's outputs.
+    temp_ = std::make_unique<test::TempDir>("plastic-outputs");
+    out_ = temp_->path();
     // One crush of the shipped scenario to a gap reduction of 1.8 mm: d_max = 0.9 mm per
     // contact, past the crack deformation (0.8 mm). Faster plate, no gravity, 5 segments.
     std::vector<std::string> overrides = {
@@ -63,11 +67,15 @@ class PlasticOutputs : public ::testing::Test {
     outcome_ = run_scenario(scenario_, options);
   }
 
+  static void TearDownTestSuite() { temp_.reset(); }
+
+  static std::unique_ptr<test::TempDir> temp_;
   static fs::path out_;
   static Scenario scenario_;
   static RunOutcome outcome_;
 };
 
+std::unique_ptr<test::TempDir> PlasticOutputs::temp_;
 fs::path PlasticOutputs::out_;
 Scenario PlasticOutputs::scenario_;
 RunOutcome PlasticOutputs::outcome_;

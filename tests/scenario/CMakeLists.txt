@@ -3,5 +3,6 @@ add_executable(scenario_tests
   overrides_test.cpp
   scenario_errors_test.cpp
   scenario_full_test.cpp)
-target_link_libraries(scenario_tests PRIVATE stemsim_scenario GTest::gtest_main GTest::gmock)
+target_link_libraries(scenario_tests PRIVATE stemsim_scenario stemsim_test_support
+  GTest::gtest_main GTest::gmock)
 gtest_discover_tests(scenario_tests)

@@ -1,49 +1,20 @@
 #pragma once
-// Test helpers: a temporary folder to write scenario files into, and checks that an
-// InputError names the expected file, line and key.
+// Test helpers: checks that an InputError names the expected file, line and key (scenario
+// files are written into a TempDir).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "core/input_error.hpp"
 #include "scenario/scenario_reader.hpp"
+#include "temp_dir.hpp"
 
 namespace stemsim::test {
-
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() /
-            ("stemsim-scenario-" + std::to_string(rd()) + std::to_string(rd()));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  /// Writes `text` to `relative` (creating folders) and returns the absolute path.
-  std::filesystem::path write(const std::string& relative, const std::string& text) const {
-    const auto p = path_ / relative;
-    std::filesystem::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p;
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 /// 1-based line of the first occurrence of `needle` in `text` (the expectation is computed
 /// from the input, not from the reader).
