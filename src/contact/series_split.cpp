@@ -7,25 +7,26 @@ namespace stemsim {
 
 SeriesSplit split_overlap(const PlasticCurveSet& c1, double d_max1, const PlasticCurveSet& c2,
                           double d_max2, double delta) {
+  return split_overlap(c1, c1.branch(d_max1), c2, c2.branch(d_max2), delta);
+}
+
+SeriesSplit split_overlap(const PlasticCurveSet& c1, const PlasticCurveSet::Branch& b1,
+                          const PlasticCurveSet& c2, const PlasticCurveSet::Branch& b2,
+                          double delta) {
   if (!(delta > 0.0)) return {};
   const double half = 0.5 * delta;
   auto at = [&](double d1, const PlasticCurveSet::State& s1, const PlasticCurveSet::State& s2) {
     return SeriesSplit{d1, delta - d1, std::min(s1.force, s2.force), s1, s2};
   };
-  if (&c1 == &c2 && (d_max1 == d_max2 || (half >= d_max1 && half >= d_max2))) {
+  if (&c1 == &c2 && (b1.d_max == b2.d_max || (half >= b1.d_max && half >= b2.d_max))) {
     // One function on both sides (same curve, same branch): the root is the midpoint.
-    const PlasticCurveSet::State s = c1.evaluate(half, std::max(d_max1, d_max2));
+    const PlasticCurveSet::State s = c1.evaluate(half, b1.d_max >= b2.d_max ? b1 : b2);
     return {half, half, s.force, s, s};
   }
-  // Each side's branch under its history, looked up once for all evaluations below.
-  const PlasticCurveSet::Branch b1 = c1.branch(d_max1), b2 = c2.branch(d_max2);
   // Both forces vanish for d1 in [delta - z2, z1] (if that is not empty): its midpoint.
-  const double z1 = c1.zero_force_limit(b1), z2 = c2.zero_force_limit(b2);
-  if (z1 >= 0.0 && z2 >= 0.0 && z1 + z2 >= delta) {
-    const double lo = std::max(0.0, delta - z2), hi = std::min(delta, z1);
-    const double d1 = 0.5 * (lo + hi);
+  double d1 = 0.0;
+  if (split_in_zero_interval(c1.zero_force_limit(b1), c2.zero_force_limit(b2), delta, d1))
     return at(d1, c1.evaluate(d1, b1), c2.evaluate(delta - d1, b2));
-  }
   // Both parts on their unloading branches with one exponent n: f_i^(1/n) = a_i (d_i - d_p,i)
   // is linear, so a_1 (x - d_p,1) = a_2 (delta - x - d_p,2) gives the root directly; it holds
   // if each part lands inside its branch, d_p,i <= d_i <= d_max,i.

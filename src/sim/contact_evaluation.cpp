@@ -30,6 +30,29 @@ struct HistorySink {
   }
 };
 
+/// One side's history candidate for the station its points are on now: consecutive points of
+/// a station (its Gauss points) fold into one running maximum before reaching the sink.
+struct PendingHistory {
+  HistorySink& sink;
+  const PairLaw& law;
+  int partner;
+  int station = -1;
+  double deformation = 0.0;  // m
+  void add(int s, double d) {
+    if (s == station) {
+      deformation = std::max(deformation, d);
+      return;
+    }
+    flush();
+    station = s;
+    deformation = d;
+  }
+  void flush() {
+    if (station >= 0) sink.add(station, deformation, law, partner);
+    station = -1;
+  }
+};
+
 /// Elastic normal force (N) at each quadrature point; returns the tangent stiffness (N/m).
 struct NormalSums {
   double force = 0.0;      // N, sum of the point forces
@@ -37,41 +60,70 @@ struct NormalSums {
   double energy = 0.0;     // J
 };
 
+/// The branch of one side's curve under the history of its station, looked up again only when
+/// the station changes (a station's Gauss points come in a row).
+struct StationBranch {
+  int station = -1;
+  const PlasticCurveSet* curves = nullptr;
+  PlasticCurveSet::Branch branch;
+  double zero_limit = 0.0;  // m, curves->zero_force_limit(branch)
+  void at(const State& state, const PlasticLaw& law, int s) {
+    if (s == station) return;
+    station = s;
+    curves = &law.curves(state.damaged[s] != 0);
+    branch = curves->branch(state.d_max[s]);
+    zero_limit = curves->zero_force_limit(branch);
+  }
+};
+
 NormalSums line_law_forces(const State& state, const PlasticLaw& law_a, const PlasticLaw* law_b,
                            const ContactLaws& laws, const AxisQuadrature& q,
                            std::array<double, AxisQuadrature::kMaxPoints>& point_force,
                            HistorySink& history) {
   NormalSums sums;
+  StationBranch side_a, side_b;
+  PendingHistory history_a{history, *laws.a, laws.partner_of_a};
+  PendingHistory history_b{history, laws.b != nullptr ? *laws.b : *laws.a, laws.partner_of_b};
   for (int i = 0; i < q.count; ++i) {
     const AxisPoint& p = q.points[i];
-    const double dmax_a = state.d_max[p.station_a];
-    const PlasticCurveSet& ca = law_a.curves(state.damaged[p.station_a] != 0);
+    side_a.at(state, law_a, p.station_a);
     double f = 0.0, k = 0.0, e = 0.0;  // N/m, N/m^2, J/m
     if (law_b == nullptr) {
       // Plate / mesh: the stem takes the whole deformation.
-      const PlasticCurveSet::State s = ca.evaluate(p.overlap, dmax_a);
+      const PlasticCurveSet::State s = side_a.curves->evaluate(p.overlap, side_a.branch);
       f = s.force;
       k = s.slope;
       e = s.energy;
-      history.add(p.station_a, p.overlap, *laws.a, laws.partner_of_a);
+      history_a.add(p.station_a, p.overlap);
     } else {
       // Stem pair: the overlap is shared in series, f_a(d_a) = f_b(d_b), d_a + d_b = delta;
       // the series stiffness k_a k_b / (k_a + k_b).
-      const double dmax_b = state.d_max[p.station_b];
-      const PlasticCurveSet& cb = law_b->curves(state.damaged[p.station_b] != 0);
-      const SeriesSplit split = split_overlap(ca, dmax_a, cb, dmax_b, p.overlap);
+      side_b.at(state, *law_b, p.station_b);
+      double d_a = 0.0;
+      if (split_in_zero_interval(side_a.zero_limit, side_b.zero_limit, p.overlap, d_a)) {
+        // Both stems unloaded below where their forces start (crushed stems, mostly): no
+        // force; the history still sees the parts (a table may start with zeros past d_max).
+        history_a.add(p.station_a, d_a);
+        history_b.add(p.station_b, p.overlap - d_a);
+        point_force[i] = 0.0;
+        continue;
+      }
+      const SeriesSplit split =
+          split_overlap(*side_a.curves, side_a.branch, *side_b.curves, side_b.branch, p.overlap);
       f = split.force;
       const double ka = split.state1.slope, kb = split.state2.slope;
       k = (ka > 0.0 && kb > 0.0) ? ka * kb / (ka + kb) : 0.0;
       e = split.state1.energy + split.state2.energy;
-      history.add(p.station_a, split.d1, *laws.a, laws.partner_of_a);
-      history.add(p.station_b, split.d2, *laws.b, laws.partner_of_b);
+      history_a.add(p.station_a, split.d1);
+      history_b.add(p.station_b, split.d2);
     }
     point_force[i] = f * p.weight;
     sums.force += point_force[i];
     sums.stiffness += k * p.weight;
     sums.energy += e * p.weight;
   }
+  history_a.flush();
+  history_b.flush();
   return sums;
 }
 
