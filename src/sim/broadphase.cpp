@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 
 #include "core/parallel.hpp"
 
@@ -15,7 +16,7 @@ namespace {
 
 btVector3 bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
 
-/// Collects the segment ids (leaf data) of the leaves a query volume overlaps.
+/// Collects the segment ids (leaf data) of the leaves a query volume overlaps (links).
 struct LeafCollector : btDbvt::ICollide {
   std::vector<int>* hits = nullptr;
   void Process(const btDbvtNode* leaf) override {
@@ -36,6 +37,116 @@ std::pair<Vec3, Vec3> world_aabb(const Eigen::Isometry3d& pose, const Vec3& lo, 
 
 /// Leaves per group merged bottom-up in the tree build (see Broadphase::rebuild).
 constexpr int kBottomUpLeaves = 16;
+/// Pair-list rebuilds per fresh tree build; the others refit the tree (Broadphase::rebuild).
+constexpr long kRefitsPerBuild = 8;
+
+/// Inner boxes recomputed bottom up from the leaves' boxes: each the union of its children.
+void refit(btDbvtNode* node) {
+  if (node->isleaf()) return;
+  refit(node->childs[0]);
+  refit(node->childs[1]);
+  Merge(node->childs[0]->volume, node->childs[1]->volume, node->volume);
+}
+
+/// The leaf pairs of one collideTT call: segment ids, smaller first, neighbouring segments of
+/// a stem dropped (they are joined, not in contact).
+struct PairCollector : btDbvt::ICollide {
+  const SegmentParams* segments = nullptr;
+  std::vector<SegmentPair>* out = nullptr;
+  void Process(const btDbvtNode* x, const btDbvtNode* y) override {
+    int a = static_cast<int>(reinterpret_cast<std::intptr_t>(x->data));
+    int b = static_cast<int>(reinterpret_cast<std::intptr_t>(y->data));
+    if (a > b) std::swap(a, b);
+    if (segments->stem[a] == segments->stem[b] &&
+        std::abs(segments->index_in_stem[a] - segments->index_in_stem[b]) <= 1)
+      return;
+    out->push_back({a, b});
+  }
+};
+
+/// A piece of the tree's self-overlap search: the pairs within one subtree (first == second)
+/// or between two disjoint subtrees.
+struct NodePair {
+  const btDbvtNode* first;
+  const btDbvtNode* second;
+};
+
+void cross_tasks(const btDbvtNode* x, const btDbvtNode* y, int depth, std::vector<NodePair>& tasks) {
+  if (!Intersect(x->volume, y->volume)) return;
+  if (depth == 0 || (x->isleaf() && y->isleaf())) {
+    tasks.push_back({x, y});
+    return;
+  }
+  // Split the larger internal one.
+  const bool split_x = x->isinternal() &&
+                       (y->isleaf() || x->volume.Lengths().length2() >= y->volume.Lengths().length2());
+  if (split_x) {
+    cross_tasks(x->childs[0], y, depth - 1, tasks);
+    cross_tasks(x->childs[1], y, depth - 1, tasks);
+  } else {
+    cross_tasks(x, y->childs[0], depth - 1, tasks);
+    cross_tasks(x, y->childs[1], depth - 1, tasks);
+  }
+}
+
+/// Self-overlap within `node` cut into tasks `depth` levels down: the pairs of a subtree are
+/// those of its two children plus those between them.
+void self_tasks(const btDbvtNode* node, int depth, std::vector<NodePair>& tasks) {
+  if (depth == 0 || node->isleaf()) {
+    tasks.push_back({node, node});
+    return;
+  }
+  self_tasks(node->childs[0], depth - 1, tasks);
+  self_tasks(node->childs[1], depth - 1, tasks);
+  cross_tasks(node->childs[0], node->childs[1], depth - 1, tasks);
+}
+
+/// Levels of the tree cut into parallel tasks: 2^7 subtrees, enough to balance 2-8 threads.
+constexpr int kTaskDepth = 7;
+
+/// All overlapping pairs of leaves, sorted by (a, b): Bullet's simultaneous descent of the
+/// tree against itself (btDbvt::collideTT, one leaf pair once), cut into tasks that run in
+/// parallel (collideTT keeps its stack on the call's own stack frame: concurrent calls only read
+/// the tree), then a counting sort by a. The result does not depend on the thread count.
+std::vector<SegmentPair> overlapping_segment_pairs(btDbvt& tree, const SegmentParams& seg) {
+  const auto n = static_cast<long>(seg.size());
+  std::vector<NodePair> tasks;
+  if (tree.m_root != nullptr) self_tasks(tree.m_root, n >= kParallelMinItems ? kTaskDepth : 0, tasks);
+  const auto task_count = static_cast<long>(tasks.size());
+  const int threads = n >= kParallelMinItems ? omp_get_max_threads() : 1;
+  std::vector<std::vector<SegmentPair>> found(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads) if(threads > 1)
+  {
+    // A vector of this thread's own (pushing into found[t] directly would write the vector
+    // headers, adjacent in `found`, from both threads: false sharing, measured slower than
+    // one thread).
+    std::vector<SegmentPair> mine;
+    PairCollector collect;
+    collect.segments = &seg;
+    collect.out = &mine;
+#pragma omp for schedule(dynamic, 1)
+    for (long t = 0; t < task_count; ++t)
+      tree.collideTT(tasks[t].first, tasks[t].second, collect);
+    found[static_cast<std::size_t>(omp_get_thread_num())] = std::move(mine);
+  }
+  // Counting sort by a, then each a's few partners by b.
+  std::vector<long> start(static_cast<std::size_t>(n) + 1, 0);
+  for (const auto& list : found)
+    for (const SegmentPair& p : list) ++start[p.a + 1];
+  for (long i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<SegmentPair> pairs(static_cast<std::size_t>(start[n]));
+  {
+    std::vector<long> fill(start.begin(), start.end() - 1);
+    for (const auto& list : found)
+      for (const SegmentPair& p : list) pairs[fill[p.a]++] = p;
+  }
+#pragma omp parallel for schedule(static) num_threads(threads) if(threads > 1)
+  for (long a = 0; a < n; ++a) {
+    std::sort(pairs.begin() + start[a], pairs.begin() + start[a + 1],
+              [](const SegmentPair& x, const SegmentPair& y) { return x.b < y.b; });
+  }
+  return pairs;
+}
 
 bool empty_box(const std::pair<Vec3, Vec3>& box) { return (box.first.array() > box.second.array()).any(); }
 
@@ -113,14 +224,17 @@ void Broadphase::rebuild(const Model& model, const State& state,
     const Vec3 r = Vec3::Constant(seg.radius[i] + grow);
     tree.volumes[i] = btDbvtVolume::FromMM(bt(e0.cwiseMin(e1) - r), bt(e0.cwiseMax(e1) + r));
   }
-  // The leaves keep their segment; their boxes are replaced and the inner nodes rebuilt:
-  // btDbvt::optimizeTopDown splits at the centre along the longest spread down to
-  // kBottomUpLeaves leaves, then merges those bottom-up by smallest joint volume (quadratic in
-  // the group). All boxes moved, so a fresh tree is both cheaper to make and to query than
-  // re-inserting leaves one by one. Measured on the 20k bed (1 thread, build + 20k queries):
-  // threshold 4: 12 + 51 ms, 16: 8 + 34 ms, 32: 14 + 29 ms, 128: 97 + 25 ms; re-insertion
-  // 16 + 40 ms. The build is serial and the queries parallel, so 16.
-  if (tree.leaves.size() != static_cast<std::size_t>(n)) {
+  // The leaves keep their segment; their boxes are replaced. Every kRefitsPerBuild-th rebuild
+  // makes the inner nodes afresh: btDbvt::optimizeTopDown splits at the centre along the
+  // longest spread down to kBottomUpLeaves leaves, then merges those bottom-up by smallest
+  // joint volume (quadratic in the group). Measured on the 20k bed (1 thread, build + one
+  // query per segment): threshold 4: 12 + 51 ms, 16: 8 + 34 ms, 32: 14 + 29 ms, 128:
+  // 97 + 25 ms; re-insertion 16 + 40 ms. In between, the same topology is refitted (inner
+  // boxes = union of their children, bottom up, ~1 ms): segments move less than skin / 2
+  // per rebuild, so neighbours stay neighbours and the tree stays nearly as tight. Any valid
+  // tree gives the same pairs; only the search time depends on its quality.
+  const bool fresh = tree.leaves.size() != static_cast<std::size_t>(n);
+  if (fresh) {
     tree.segments.clear();
     tree.leaves.resize(n);
     for (long i = 0; i < n; ++i) {
@@ -130,25 +244,13 @@ void Broadphase::rebuild(const Model& model, const State& state,
   } else {
     for (long i = 0; i < n; ++i) tree.leaves[i]->volume = tree.volumes[i];
   }
-  tree.segments.optimizeTopDown(kBottomUpLeaves);
+  if (fresh || rebuilds_ % kRefitsPerBuild == 0) {
+    tree.segments.optimizeTopDown(kBottomUpLeaves);
+  } else if (tree.segments.m_root != nullptr) {
+    refit(tree.segments.m_root);
+  }
 
-  // One query per segment; pairs (a, b > a), neighbouring segments of a stem dropped (they are
-  // joined, not in contact).
-  segment_pairs_ = collect_in_index_order<SegmentPair>(n, [&](long a, std::vector<SegmentPair>& out) {
-    thread_local std::vector<int> hits;
-    thread_local btNodeStack stack;
-    LeafCollector collect;
-    collect.hits = &hits;
-    hits.clear();
-    tree.segments.collideTVNoStackAlloc(tree.segments.m_root, tree.volumes[a], stack, collect);
-    std::sort(hits.begin(), hits.end());
-    for (const int b : hits) {
-      if (b <= a) continue;
-      if (seg.stem[a] == seg.stem[b] && std::abs(seg.index_in_stem[a] - seg.index_in_stem[b]) <= 1)
-        continue;
-      out.push_back({static_cast<int>(a), b});
-    }
-  });
+  segment_pairs_ = overlapping_segment_pairs(tree.segments, seg);
 
   // Machine links against the segment tree; no link-link pairs.
   link_pose_at_rebuild_ = link_poses;

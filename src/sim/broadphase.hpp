@@ -5,10 +5,12 @@
 // touch before then is already listed (dependency-notes.md: margins set for the stem scale,
 // neighbouring segments excluded, no link-link pairs).
 //
-// A rebuild rebuilds the tree top-down from the grown segment boxes and queries it once per
-// segment, in parallel (each query only reads the tree). Bullet's btDbvtBroadphase would do
-// the same search but keeps the pairs in a hashed pair cache, updated one pair at a time and
-// serially: on a 20,000-segment bed that cache was ~90 % of a rebuild (bench/README.md).
+// A rebuild refits the tree to the grown segment boxes (a fresh top-down build every few
+// rebuilds) and finds all overlapping leaf pairs by Bullet's simultaneous descent of the tree
+// against itself (btDbvt::collideTT), cut into subtree tasks run in parallel; machine links
+// query the tree with their boxes. Bullet's btDbvtBroadphase would do the same search but
+// keeps the pairs in a hashed pair cache, updated one pair at a time and serially: on a
+// 20,000-segment bed that cache was ~90 % of a rebuild (bench/README.md).
 #include <memory>
 #include <vector>
 

@@ -10,6 +10,8 @@
 #include <set>
 #include <utility>
 
+#include <omp.h>
+
 #include "sim/broadphase.hpp"
 #include "sim/model_builder.hpp"
 
@@ -50,15 +52,16 @@ BuiltScenario random_bed() {
 
 using PairSet = std::set<std::pair<int, int>>;
 
-/// All pairs of segments whose capsule AABBs (axis end points grown by the radius, no skin)
-/// overlap, neighbours of one stem excluded. Plain arrays: this also runs under the sanitizers.
-PairSet brute_force_pairs(const Model& m, const State& s) {
+/// All pairs of segments whose capsule AABBs (axis end points grown by the radius, and by
+/// `grow` more) overlap, neighbours of one stem excluded. Plain arrays: this also runs under
+/// the sanitizers.
+PairSet brute_force_pairs(const Model& m, const State& s, double grow = 0.0) {
   const int n = static_cast<int>(m.segments.size());
   std::vector<std::array<double, 6>> box(n);  // m: lo x, y, z, hi x, y, z
   for (int i = 0; i < n; ++i) {
     const Vec3 half = s.orientation[i] * Vec3(m.segments.half_length[i], 0, 0);
     const Vec3 e0 = s.position[i] - half, e1 = s.position[i] + half;
-    const double r = m.segments.radius[i];
+    const double r = m.segments.radius[i] + grow;
     for (int k = 0; k < 3; ++k) {
       box[i][k] = std::min(e0[k], e1[k]) - r;
       box[i][k + 3] = std::max(e0[k], e1[k]) + r;
@@ -180,21 +183,43 @@ TEST_F(BroadphasePairs, MovesWithinTheSkinKeepEveryPairWithoutRebuilding) {
 }
 
 TEST_F(BroadphasePairs, LargeMovesRebuildAndKeepEveryPair) {
+  // Ten rebuilds: the tree is refitted between fresh builds (every 8th rebuild), and either
+  // way the list is exactly the pairs whose boxes, grown by skin / 2 each, overlap.
   const Model& m = *built_.model;
   State s = built_.state;
   Broadphase bp(m, {}, skin_);
   ASSERT_TRUE(bp.update(m, s, {}));
   std::mt19937_64 rng(11);
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < 10; ++round) {
     for (std::size_t i = 0; i < m.segments.size(); ++i) {
-      s.position[i] += random_in_ball(rng, 4e-3);
-      s.orientation[i] = (random_rotation(rng, 1.0) * s.orientation[i]).normalized();
+      s.position[i] += random_in_ball(rng, round < 3 ? 4e-3 : 1e-3);
+      s.orientation[i] = (random_rotation(rng, round < 3 ? 1.0 : 0.2) * s.orientation[i]).normalized();
     }
     EXPECT_TRUE(bp.update(m, s, {})) << "round " << round << ": a rebuild is expected";
     const PairSet expected = brute_force_pairs(m, s);
-    EXPECT_EQ(missing(expected, listed_pairs(bp)), 0)
+    const PairSet listed = listed_pairs(bp);
+    EXPECT_EQ(missing(expected, listed), 0)
         << "round " << round << ", " << expected.size() << " pairs";
+    EXPECT_TRUE(listed == brute_force_pairs(m, s, 0.5 * skin_)) << "round " << round;
   }
+  EXPECT_EQ(bp.rebuilds(), 11);
+}
+
+TEST_F(BroadphasePairs, ListIsTheSameForOneAndTwoThreads) {
+  const Model& m = *built_.model;
+  const int threads = omp_get_max_threads();
+  std::vector<std::vector<std::pair<int, int>>> lists;
+  for (int t : {1, 2}) {
+    omp_set_num_threads(t);
+    Broadphase bp(m, {}, skin_);
+    bp.update(m, built_.state, {});
+    std::vector<std::pair<int, int>> list;
+    for (const SegmentPair& p : bp.segment_pairs()) list.emplace_back(p.a, p.b);
+    lists.push_back(list);
+  }
+  omp_set_num_threads(threads);
+  EXPECT_GT(lists[0].size(), 500u);
+  EXPECT_TRUE(lists[0] == lists[1]) << lists[0].size() << " vs " << lists[1].size() << " pairs";
 }
 
 }  // namespace
