@@ -56,6 +56,12 @@ class DemContactStage final : public ContactStage {
   std::vector<std::vector<int>> triangles_by_thread_;
   std::vector<SegmentAxis> axes_;  // per segment, this step
   std::vector<ContactResult> results_;
+  // Power sums per block of kPowerBlock contacts, each summed in contact order, then the
+  // blocks in block order: the same sums for any thread count, without a serial pass over
+  // all results.
+  static constexpr long kPowerBlock = 256;
+  std::vector<ContactPower> block_power_;
+  std::size_t first_link_contact_ = 0;  // contacts_[first_link_contact_, end) are link contacts
   std::vector<std::vector<HistoryCandidate>> history_by_thread_;  // this step's candidates
   std::vector<int> seg_offsets_, seg_entries_;  // per segment: 2 * contact + side
   double absorbed_elastic_work_ = 0.0;  // J, work absorbed by elastic normal forces
@@ -98,6 +104,7 @@ void DemContactStage::update_machine(State& state) {
 void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   const auto& seg = model.segments;
   contacts_.clear();
+  first_link_contact_ = 0;
   if (matrix_) {
     // Stem pairs: the laws of both sides (a pair whose matrix entry has no law is dropped).
     const auto& pairs = broadphase_->segment_pairs();
@@ -149,6 +156,7 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
           out.push_back(c);
         },
         kParallelMinItems / 8);
+    first_link_contact_ = contacts_.size();
     contacts_.insert(contacts_.end(), link_contacts.begin(), link_contacts.end());
   }
   // Per-segment rows of the contacts touching it, in contact order (deterministic gather).
@@ -179,6 +187,8 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
   timer.time(Stage::Narrowphase, [&] {
     compute_segment_axes(model, state, axes_);
     const auto count = static_cast<long>(contacts_.size());
+    const long blocks = (count + kPowerBlock - 1) / kPowerBlock;
+    block_power_.assign(static_cast<std::size_t>(blocks), ContactPower{});
     const int threads = count >= 256 ? omp_get_max_threads() : 1;
     history_by_thread_.resize(std::max<std::size_t>(history_by_thread_.size(), threads));
     for (auto& h : history_by_thread_) h.clear();
@@ -186,33 +196,46 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
     {
       AxisQuadrature q;
       std::vector<HistoryCandidate>& history = history_by_thread_[omp_get_thread_num()];
-#pragma omp for schedule(dynamic, 64)
-      for (long k = 0; k < count; ++k) {
-        const CandidateContact& c = contacts_[k];
-        PartnerMotion partner;
-        if (c.b >= 0) {
-          stem_pair_quadrature(model, axes_, c.a, c.b, q);
-          if (q.count == 0) {
-            results_[k].active = false;
-            results_[k].elastic_energy = 0.0;
-            continue;
+#pragma omp for schedule(dynamic, 1)
+      for (long block = 0; block < blocks; ++block) {
+        ContactPower sums;
+        for (long k = block * kPowerBlock; k < std::min(count, (block + 1) * kPowerBlock); ++k) {
+          const CandidateContact& c = contacts_[k];
+          ContactResult& r = results_[k];
+          PartnerMotion partner;
+          if (c.b >= 0) {
+            stem_pair_quadrature(model, axes_, c.a, c.b, q);
+            if (q.count == 0) {
+              r.active = false;
+              continue;
+            }
+            partner.reference = state.position[c.b];
+            partner.velocity = state.velocity[c.b];
+            partner.angular_velocity = state.angular_velocity[c.b];
+            partner.mass = model.segments.mass[c.b];
+          } else {
+            const Eigen::Isometry3d& pose = link_poses_[c.link];
+            const std::vector<int>& buffer = triangles_by_thread_[c.triangle_buffer];
+            const std::span<const int> triangles(buffer.data() + c.triangles_begin,
+                                                 buffer.data() + c.triangles_end);
+            mesh_quadrature(model, axes_[c.a], c.a, link_bvh_[c.link]->mesh(), pose, triangles, q);
+            partner.reference = pose.translation();
+            partner.velocity = link_velocity_[c.link];
+            partner.angular_velocity = link_spin_[c.link];
+            partner.mass = 0.0;
           }
-          partner.reference = state.position[c.b];
-          partner.velocity = state.velocity[c.b];
-          partner.angular_velocity = state.angular_velocity[c.b];
-          partner.mass = model.segments.mass[c.b];
-        } else {
-          const Eigen::Isometry3d& pose = link_poses_[c.link];
-          const std::vector<int>& buffer = triangles_by_thread_[c.triangle_buffer];
-          const std::span<const int> triangles(buffer.data() + c.triangles_begin,
-                                               buffer.data() + c.triangles_end);
-          mesh_quadrature(model, axes_[c.a], c.a, link_bvh_[c.link]->mesh(), pose, triangles, q);
-          partner.reference = pose.translation();
-          partner.velocity = link_velocity_[c.link];
-          partner.angular_velocity = link_spin_[c.link];
-          partner.mass = 0.0;
+          evaluate_contact(model, state, c.a, partner, c.laws, q, step, r, history);
+          sums.elastic_energy += r.elastic_energy;
+          if (!r.active) continue;
+          ++sums.contact_count;
+          sums.elastic_absorbed += r.elastic_power;
+          sums.damping += r.damping_power;
+          sums.friction += r.friction_power;
+          // The machine's work rate on the stem: the force on the stem at the link's velocity.
+          if (c.link >= 0)
+            sums.machine += -r.force_b.dot(link_velocity_[c.link]) - r.torque_b.dot(link_spin_[c.link]);
         }
-        evaluate_contact(model, state, c.a, partner, c.laws, q, step, results_[k], history);
+        block_power_[block] = sums;
       }
     }
     gather(model, state, power);
@@ -241,24 +264,21 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
     state.force[s] += f;
     state.torque[s] += t;
   }
+  for (const ContactPower& b : block_power_) {
+    power.elastic_energy += b.elastic_energy;
+    power.contact_count += b.contact_count;
+    power.elastic_absorbed += b.elastic_absorbed;
+    power.damping += b.damping;
+    power.friction += b.friction;
+    power.machine += b.machine;
+  }
   for (LinkLoad& l : link_loads_) l = LinkLoad{};
-  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+  for (std::size_t k = first_link_contact_; k < contacts_.size(); ++k) {
     const ContactResult& r = results_[k];
-    power.elastic_energy += r.elastic_energy;
-    if (!r.active) continue;
-    ++power.contact_count;
-    power.elastic_absorbed += r.elastic_power;
-    power.damping += r.damping_power;
-    power.friction += r.friction_power;
-    const CandidateContact& c = contacts_[k];
-    if (c.link < 0) continue;
-    // The machine's work rate on the stem: the force on the stem at the link's velocity.
-    power.machine += -r.force_b.dot(link_velocity_[c.link]) - r.torque_b.dot(link_spin_[c.link]);
-    const int sensor = link_sensor_[c.link];
-    if (sensor >= 0) {
-      link_loads_[sensor].force += r.force_b;
-      link_loads_[sensor].torque += r.torque_b;
-    }
+    const int sensor = link_sensor_[contacts_[k].link];
+    if (!r.active || sensor < 0) continue;
+    link_loads_[sensor].force += r.force_b;
+    link_loads_[sensor].torque += r.torque_b;
   }
 }
 
