@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "app/energy_release_check.hpp"
 #include "app/output_records.hpp"
 #include "app/progress.hpp"
 #include "output/sensors_csv.hpp"
@@ -201,6 +202,8 @@ RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
 
   Summary summary = make_summary(sc, sim, log, wall, threads);
   if (exit_code == 3) summary.extra["unstable"] = failure;
+  const std::vector<std::string> warnings = energy_release_warnings(m, sim.state());
+  if (!warnings.empty()) summary.extra["warnings"] = warnings;
   // Expectations are evaluated on the summary document itself.
   const nlohmann::json probes = probes_json(sc, probes_start, probe_positions(sc, sim));
   auto document = [&] {
@@ -232,6 +235,7 @@ RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
                summary.energy.balance_error, options.out_dir.string());
     for (const auto& [link, f] : summary.peak_force) fmt::print("  peak_force.{} = {:.6g} N\n", link, f);
   }
+  for (const std::string& w : warnings) fmt::print(stderr, "warning: {}: {}\n", sc.file, w);
   if (!failure.empty()) fmt::print(stderr, "error: {}\n", failure);
   return RunOutcome{exit_code, doc};
 }
