@@ -33,4 +33,15 @@ inline SourceRef contact_source() {
   return SourceRef{"wheat-steel.yaml", 12, "materials.wheat.contact.steel"};
 }
 
+/// The wheat-steel virgin curve of machines/plate-press (N/m^2, N/m, N/m^2, m, N/m^2).
+inline CurveSpec wheat_steel_curve() {
+  CurveSpec c;
+  c.k_e = 9.0e6;
+  c.f_y = 600;
+  c.k_p = 2.0e4;
+  c.d_touch = 1.25e-3;
+  c.k_d = 5.0e9;
+  return c;
+}
+
 }  // namespace stemsim::test

@@ -12,15 +12,7 @@ namespace {
 
 const SourceRef kWhere{"p.yaml", 3, "materials.wheat.contact.steel.loading"};
 
-VirginCurve example_virgin() {
-  CurveSpec c;
-  c.k_e = 9.0e6;
-  c.f_y = 600;
-  c.k_p = 2.0e4;
-  c.d_touch = 1.25e-3;
-  c.k_d = 5.0e9;
-  return VirginCurve::from_curve(c, kWhere);
-}
+VirginCurve example_virgin() { return VirginCurve::from_curve(test::wheat_steel_curve(), kWhere); }
 
 PlasticitySpec example_plasticity(double n_u) {
   PlasticitySpec p;

@@ -64,15 +64,7 @@ TEST(VirginPlateTest, LinearPlateStiffnessDoublesPerContact) {
   EXPECT_NEAR(v.slope(0.7e-4), 2.0 * K / L, 1e-6 * K / L);
 }
 
-CurveSpec example_curve() {
-  CurveSpec c;
-  c.k_e = 9.0e6;
-  c.f_y = 600;
-  c.k_p = 2.0e4;
-  c.d_touch = 1.25e-3;
-  c.k_d = 5.0e9;
-  return c;
-}
+CurveSpec example_curve() { return test::wheat_steel_curve(); }
 
 TEST(VirginCurveForm, FollowsTheThreeLinesAwayFromTheBlends) {
   const CurveSpec c = example_curve();
