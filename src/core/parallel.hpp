@@ -11,16 +11,22 @@ namespace stemsim {
 /// than a small stem's whole step.
 inline constexpr long kParallelMinItems = 2048;
 
-/// Runs `emit(i, out)` for i in [0, n), each call appending its items to `out`, and returns
-/// all items in the order of i: every thread fills one contiguous block of i (a static
-/// schedule without chunk size gives thread t the t-th block), the blocks are joined in
-/// thread order. The result does not depend on the thread count.
+/// Runs `emit(i, out)` for i in [0, n), each call appending its items to `out`, and appends
+/// all items to `all` in the order of i: every thread fills one contiguous block of i (a
+/// static schedule without chunk size gives thread t the t-th block), the blocks are joined in
+/// thread order. The result does not depend on the thread count. `all` keeps its capacity, so
+/// a list rebuilt again and again is not reallocated.
 template <class Item, class Emit>
-std::vector<Item> collect_in_index_order(long n, Emit&& emit, long min_parallel = kParallelMinItems) {
+void append_in_index_order(long n, Emit&& emit, std::vector<Item>& all,
+                           long min_parallel = kParallelMinItems) {
   const int threads = n >= min_parallel ? omp_get_max_threads() : 1;
+  if (threads == 1) {
+    for (long i = 0; i < n; ++i) emit(i, all);
+    return;
+  }
   std::vector<std::vector<Item>> blocks(static_cast<std::size_t>(threads));
   std::vector<long> first_index(static_cast<std::size_t>(threads), n);
-#pragma omp parallel num_threads(threads) if(threads > 1)
+#pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
     std::vector<Item>& out = blocks[static_cast<std::size_t>(t)];
@@ -39,12 +45,10 @@ std::vector<Item> collect_in_index_order(long n, Emit&& emit, long min_parallel 
   std::vector<int> order(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t) order[static_cast<std::size_t>(t)] = t;
   std::sort(order.begin(), order.end(), [&](int x, int y) { return first_index[x] < first_index[y]; });
-  std::size_t total = 0;
+  std::size_t total = all.size();
   for (const auto& b : blocks) total += b.size();
-  std::vector<Item> all;
-  all.reserve(total);
+  if (all.capacity() < total) all.reserve(total + total / 8);  // room for the next rebuild
   for (int t : order) all.insert(all.end(), blocks[t].begin(), blocks[t].end());
-  return all;
 }
 
 }  // namespace stemsim

@@ -60,6 +60,14 @@ void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& ax
   const SegmentAxis& B = axes[b];
   const double reach = model.segments.radius[a] + model.segments.radius[b];  // m
   const Vec3 r0 = A.start - B.start;
+  {
+    // Bounding spheres: two axis points within reach of each other put the centres within
+    // both half lengths plus the reach, so beyond that there is no contact (most candidate
+    // pairs leave here, before the divisions below).
+    const Vec3 centre_gap = r0 + 0.5 * (A.length * A.direction - B.length * B.direction);
+    const double bound = 0.5 * (A.length + B.length) + reach;
+    if (centre_gap.squaredNorm() >= bound * bound) return;
+  }
   const double wu = A.direction.dot(B.direction);
   const double t0 = r0.dot(B.direction);
   // Foot on b's axis: t(s) = t0 + s wu must lie in [0, l_b].

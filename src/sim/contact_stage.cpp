@@ -108,7 +108,7 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   if (matrix_) {
     // Stem pairs: the laws of both sides (a pair whose matrix entry has no law is dropped).
     const auto& pairs = broadphase_->segment_pairs();
-    contacts_ = collect_in_index_order<CandidateContact>(
+    append_in_index_order<CandidateContact>(
         static_cast<long>(pairs.size()), [&](long k, std::vector<CandidateContact>& out) {
           const SegmentPair& p = pairs[k];
           const int sa = seg.stem[p.a], sb = seg.stem[p.b];
@@ -121,7 +121,8 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
           c.laws.partner_of_a = mb;
           c.laws.partner_of_b = ma;
           if (c.laws.a->law && c.laws.b->law) out.push_back(c);
-        });
+        },
+        contacts_);
     // Link pairs with their candidate triangles near the segment, grown by the skin: until the
     // next rebuild the segment and the link each move less than half the skin, so the list
     // stays complete. Each thread keeps the triangles of its contacts in its own buffer.
@@ -129,7 +130,8 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
     triangles_by_thread_.resize(
         std::max<std::size_t>(triangles_by_thread_.size(), omp_get_max_threads()));
     for (auto& t : triangles_by_thread_) t.clear();
-    auto link_contacts = collect_in_index_order<CandidateContact>(
+    first_link_contact_ = contacts_.size();
+    append_in_index_order<CandidateContact>(
         static_cast<long>(link_pairs.size()),
         [&](long k, std::vector<CandidateContact>& out) {
           const SegmentLinkPair& p = link_pairs[k];
@@ -155,9 +157,7 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
           c.triangles_end = static_cast<int>(buffer.size());
           out.push_back(c);
         },
-        kParallelMinItems / 8);
-    first_link_contact_ = contacts_.size();
-    contacts_.insert(contacts_.end(), link_contacts.begin(), link_contacts.end());
+        contacts_, kParallelMinItems / 8);
   }
   // Per-segment rows of the contacts touching it, in contact order (deterministic gather).
   const std::size_t n = seg.size();
