@@ -148,6 +148,66 @@ std::vector<SegmentPair> overlapping_segment_pairs(btDbvt& tree, const SegmentPa
   return pairs;
 }
 
+/// The subtree roots `depth` levels below `node` (leaves above that depth stand for
+/// themselves), left to right.
+void subtrees(const btDbvtNode* node, int depth, std::vector<const btDbvtNode*>& out) {
+  if (depth == 0 || node->isleaf()) {
+    out.push_back(node);
+    return;
+  }
+  subtrees(node->childs[0], depth - 1, out);
+  subtrees(node->childs[1], depth - 1, out);
+}
+
+struct LinkBox {
+  int link;
+  btDbvtVolume volume;  // world frame, grown by skin / 2
+};
+
+/// Every (segment, link) pair whose boxes overlap, sorted by (segment, link): each link box
+/// against the tree (btDbvt::collideTVNoStackAlloc, read-only), one task per link and subtree
+/// of the top kTaskDepth levels, in parallel.
+std::vector<SegmentLinkPair> overlapping_link_pairs(const btDbvt& tree, const std::vector<LinkBox>& links,
+                                                    long segments) {
+  std::vector<SegmentLinkPair> pairs;
+  if (tree.m_root == nullptr || links.empty()) return pairs;
+  std::vector<const btDbvtNode*> roots;
+  subtrees(tree.m_root, segments >= kParallelMinItems ? kTaskDepth : 0, roots);
+  std::vector<int> task_link;  // per task: index in `links`, and its subtree
+  std::vector<const btDbvtNode*> task_root;
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    for (const btDbvtNode* r : roots) {
+      if (!Intersect(r->volume, links[l].volume)) continue;
+      task_root.push_back(r);
+      task_link.push_back(static_cast<int>(l));
+    }
+  }
+  const auto task_count = static_cast<long>(task_root.size());
+  const int threads = segments >= kParallelMinItems ? omp_get_max_threads() : 1;
+  std::vector<std::vector<SegmentLinkPair>> found(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads) if(threads > 1)
+  {
+    std::vector<SegmentLinkPair> mine;  // this thread's own (see overlapping_segment_pairs)
+    std::vector<int> hits;
+    btNodeStack stack;
+    LeafCollector collect;
+    collect.hits = &hits;
+#pragma omp for schedule(dynamic, 1)
+    for (long t = 0; t < task_count; ++t) {
+      hits.clear();
+      const LinkBox& box = links[static_cast<std::size_t>(task_link[t])];
+      tree.collideTVNoStackAlloc(task_root[t], box.volume, stack, collect);
+      for (const int s : hits) mine.push_back({s, box.link});
+    }
+    found[static_cast<std::size_t>(omp_get_thread_num())] = std::move(mine);
+  }
+  for (const auto& list : found) pairs.insert(pairs.end(), list.begin(), list.end());
+  std::sort(pairs.begin(), pairs.end(), [](const SegmentLinkPair& x, const SegmentLinkPair& y) {
+    return x.segment != y.segment ? x.segment < y.segment : x.link < y.link;
+  });
+  return pairs;
+}
+
 bool empty_box(const std::pair<Vec3, Vec3>& box) { return (box.first.array() > box.second.array()).any(); }
 
 }  // namespace
@@ -254,24 +314,15 @@ void Broadphase::rebuild(const Model& model, const State& state,
 
   // Machine links against the segment tree; no link-link pairs.
   link_pose_at_rebuild_ = link_poses;
-  link_pairs_.clear();
-  std::vector<int> hits;
-  btNodeStack stack;
-  LeafCollector collect;
-  collect.hits = &hits;
+  std::vector<LinkBox> link_boxes;
   for (std::size_t l = 0; l < link_poses.size() && l < link_aabbs_local_.size(); ++l) {
     if (empty_box(link_aabbs_local_[l])) continue;
     auto [lo, hi] = world_aabb(link_poses[l], link_aabbs_local_[l].first, link_aabbs_local_[l].second);
     lo -= Vec3::Constant(grow);
     hi += Vec3::Constant(grow);
-    hits.clear();
-    tree.segments.collideTVNoStackAlloc(tree.segments.m_root, btDbvtVolume::FromMM(bt(lo), bt(hi)),
-                                        stack, collect);
-    for (const int s : hits) link_pairs_.push_back({s, static_cast<int>(l)});
+    link_boxes.push_back({static_cast<int>(l), btDbvtVolume::FromMM(bt(lo), bt(hi))});
   }
-  std::sort(link_pairs_.begin(), link_pairs_.end(), [](const SegmentLinkPair& x, const SegmentLinkPair& y) {
-    return x.segment != y.segment ? x.segment < y.segment : x.link < y.link;
-  });
+  link_pairs_ = overlapping_link_pairs(tree.segments, link_boxes, n);
   built_ = true;
   ++rebuilds_;
 }

@@ -205,6 +205,62 @@ TEST_F(BroadphasePairs, LargeMovesRebuildAndKeepEveryPair) {
   EXPECT_EQ(bp.rebuilds(), 11);
 }
 
+TEST_F(BroadphasePairs, LinkPairsAreExactlyTheOverlappingBoxes) {
+  // Three link boxes (a slab through the bed, a tilted block at a corner, one without
+  // geometry) against the 2,520 segments: the list is every (segment, link) whose boxes,
+  // each grown by skin / 2, overlap, sorted, for 1 and 2 threads.
+  const Model& m = *built_.model;
+  const std::vector<std::pair<Vec3, Vec3>> local = {
+      {Vec3(-0.06, -0.06, -0.002), Vec3(0.06, 0.06, 0.002)},
+      {Vec3(-0.01, -0.02, -0.01), Vec3(0.01, 0.02, 0.01)},
+      {Vec3::Constant(1.0), Vec3::Constant(-1.0)}};
+  std::vector<Eigen::Isometry3d> poses(3, Eigen::Isometry3d::Identity());
+  poses[0].translation() = Vec3(0.05, 0.05, 0.05);
+  poses[1].linear() = Eigen::AngleAxisd(0.6, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  poses[1].translation() = Vec3(0.01, 0.09, 0.02);
+  const double g = 0.5 * skin_;
+  std::set<std::pair<int, int>> expected;
+  for (int l = 0; l < 2; ++l) {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 corner((c & 1) ? local[l].second.x() : local[l].first.x(),
+                        (c & 2) ? local[l].second.y() : local[l].first.y(),
+                        (c & 4) ? local[l].second.z() : local[l].first.z());
+      lo = lo.cwiseMin(poses[l] * corner);
+      hi = hi.cwiseMax(poses[l] * corner);
+    }
+    lo -= Vec3::Constant(g);
+    hi += Vec3::Constant(g);
+    for (int i = 0; i < static_cast<int>(m.segments.size()); ++i) {
+      const Vec3 half = built_.state.orientation[i] * Vec3(m.segments.half_length[i], 0, 0);
+      const Vec3 e0 = built_.state.position[i] - half, e1 = built_.state.position[i] + half;
+      const Vec3 r = Vec3::Constant(m.segments.radius[i] + g);
+      const Vec3 slo = e0.cwiseMin(e1) - r, shi = e0.cwiseMax(e1) + r;
+      if ((slo.array() <= hi.array()).all() && (shi.array() >= lo.array()).all()) expected.insert({i, l});
+    }
+  }
+  ASSERT_GT(expected.size(), 100u);
+  const int threads = omp_get_max_threads();
+  for (int t : {1, 2}) {
+    omp_set_num_threads(t);
+    Broadphase bp(m, local, skin_);
+    ASSERT_TRUE(bp.update(m, built_.state, poses));
+    std::set<std::pair<int, int>> listed;
+    const auto& pairs = bp.link_pairs();
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      listed.insert({pairs[k].segment, pairs[k].link});
+      if (k > 0) {
+        ASSERT_TRUE(pairs[k - 1].segment < pairs[k].segment ||
+                    (pairs[k - 1].segment == pairs[k].segment && pairs[k - 1].link < pairs[k].link));
+      }
+    }
+    EXPECT_EQ(listed.size(), pairs.size()) << "duplicates, " << t << " thread(s)";
+    EXPECT_TRUE(listed == expected) << listed.size() << " listed, " << expected.size()
+                                    << " expected, " << t << " thread(s)";
+  }
+  omp_set_num_threads(threads);
+}
+
 TEST_F(BroadphasePairs, ListIsTheSameForOneAndTwoThreads) {
   const Model& m = *built_.model;
   const int threads = omp_get_max_threads();
