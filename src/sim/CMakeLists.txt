@@ -2,6 +2,7 @@ add_library(stemsim_sim STATIC
   axis_quadrature.cpp
   body_forces.cpp
   broadphase.cpp
+  tree_pair_search.cpp
   contact_evaluation.cpp
   contact_matrix.cpp
   contact_setup.cpp
