@@ -196,11 +196,12 @@ TEST_F(BroadphasePairs, LargeMovesRebuildAndKeepEveryPair) {
       s.orientation[i] = (random_rotation(rng, round < 3 ? 1.0 : 0.2) * s.orientation[i]).normalized();
     }
     EXPECT_TRUE(bp.update(m, s, {})) << "round " << round << ": a rebuild is expected";
-    const PairSet expected = brute_force_pairs(m, s);
+    // The grown-box pairs contain every plain AABB pair, so equality means none is missing.
+    const PairSet expected = brute_force_pairs(m, s, 0.5 * skin_);
     const PairSet listed = listed_pairs(bp);
     EXPECT_EQ(missing(expected, listed), 0)
         << "round " << round << ", " << expected.size() << " pairs";
-    EXPECT_TRUE(listed == brute_force_pairs(m, s, 0.5 * skin_)) << "round " << round;
+    EXPECT_EQ(listed.size(), expected.size()) << "round " << round;
   }
   EXPECT_EQ(bp.rebuilds(), 11);
 }
