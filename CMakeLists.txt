@@ -22,7 +22,9 @@ if(STEMSIM_WERROR)
   add_compile_options(-Werror)
 endif()
 if(STEMSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 as the AddressSanitizer documentation advises: unoptimised Eigen code ran the sanitized
+  # suite ~130x slower than Release (one CLI test: 144 s against 1.1 s); asserts stay on.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <regex>
 #include <string>
 
 #include "cli_runner.hpp"
@@ -62,8 +61,11 @@ fs::path bad_params_copy(const test::TempDir& dir, const std::string& line,
                          const std::string& replacement) {
   const fs::path shipped = test::source_path("machines/plate-press");
   std::string scenario = read_text(shipped / "single-stem-plate.yaml");
-  scenario = std::regex_replace(scenario, std::regex("machine: plate-press.urdf"),
-                                "machine: " + (shipped / "plate-press.urdf").string());
+  const std::string machine_line = "machine: plate-press.urdf";
+  const auto machine_at = scenario.find(machine_line);
+  EXPECT_NE(machine_at, std::string::npos) << machine_line;
+  if (machine_at != std::string::npos)
+    scenario.replace(machine_at, machine_line.size(), "machine: " + (shipped / "plate-press.urdf").string());
   dir.write("single-stem-plate.yaml", scenario);
   std::string steel = read_text(shipped / "wheat-steel.yaml");
   const auto at = steel.find(line);
