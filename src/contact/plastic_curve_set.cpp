@@ -95,23 +95,13 @@ PlasticCurveSet::State PlasticCurveSet::evaluate(double d, double d_max) const {
     if (d < 0.0) return {};
     return {force(0.0, d_max), slope(0.0, d_max), 0.0};
   }
-  const bool virgin_branch = d >= d_max;
-  if (virgin_branch) d_max = d;
-  const double d_p = residual(d_max), gap = d_max - d_p;
-  if (gap <= kTinyGap) {  // never loaded past the elastic limit: the virgin curve itself
-    const PiecewiseCubic::Sample v = virgin_.sample(d);
-    return {v.value, v.slope, v.integral};
-  }
-  if (d <= d_p) return {};
-  const PiecewiseCubic::Sample at_max = virgin_.sample(d_max);
-  const double ratio = (d - d_p) / gap;
-  const double ratio_n1 = power_minus_one(ratio);  // ratio^(n_u - 1)
-  State s;
-  s.force = virgin_branch ? at_max.value : at_max.value * ratio_n1 * ratio;
-  s.slope = virgin_branch ? at_max.slope : at_max.value * n_u_ * ratio_n1 / gap;
-  // integral_{d_p}^{d} f_v(d_max) ((x - d_p)/gap)^n_u dx = f_v(d_max) gap / (n_u + 1) ratio^(n_u + 1)
-  s.energy = at_max.value * gap / (n_u_ + 1.0) * ratio_n1 * ratio * ratio;
-  return s;
+  if (d < d_max) return evaluate(d, branch(d_max));
+  // On the virgin curve (d_max = d): its force and slope; the energy the branch from here
+  // would return.
+  const double d_p = residual(d), gap = d - d_p;
+  const PiecewiseCubic::Sample v = virgin_.sample(d);
+  if (gap <= kTinyGap) return {v.value, v.slope, v.integral};  // never past the elastic limit
+  return {v.value, v.slope, v.value * gap / (n_u_ + 1.0)};
 }
 
 PlasticCurveSet::Branch PlasticCurveSet::branch(double d_max) const {
@@ -124,9 +114,14 @@ PlasticCurveSet::Branch PlasticCurveSet::branch(double d_max) const {
 }
 
 PlasticCurveSet::State PlasticCurveSet::evaluate(double d, const Branch& b) const {
-  // The same expressions as evaluate(d, d_max) below d_max; the virgin cases delegate.
-  if (d <= 0.0 || d >= b.d_max || b.gap <= kTinyGap) return evaluate(d, b.d_max);
+  if (d <= 0.0 || d >= b.d_max) return evaluate(d, b.d_max);
+  if (b.gap <= kTinyGap) {  // never loaded past the elastic limit: the virgin curve itself
+    const PiecewiseCubic::Sample v = virgin_.sample(d);
+    return {v.value, v.slope, v.integral};
+  }
   if (d <= b.d_p) return {};
+  // f_u = f_max ratio^n_u, its slope, and
+  // integral_{d_p}^{d} f_u dx = f_max gap / (n_u + 1) ratio^(n_u + 1), ratio = (d - d_p) / gap.
   const double ratio = (d - b.d_p) / b.gap;
   const double ratio_n1 = power_minus_one(ratio);  // ratio^(n_u - 1)
   return {b.f_max * ratio_n1 * ratio, b.f_max * n_u_ * ratio_n1 / b.gap,

@@ -40,11 +40,7 @@ class PlasticCurveSet {
   }
   /// sup{d >= 0 : force(d, d_max) = 0}, m: d_p on an unloading branch, else where the virgin
   /// curve starts to rise; -1 if the force at d = 0 is already positive.
-  double zero_force_limit(double d_max) const {
-    const double d_p = residual(d_max);
-    if (d_max - d_p > kTinyGap && virgin_.force(d_max) > 0.0) return d_p;
-    return virgin_.zero_force_end();
-  }
+  double zero_force_limit(double d_max) const { return zero_force_limit(branch(d_max)); }
   /// force(d, d_max), slope(d, d_max) and stored_energy(d, d_max) in one evaluation.
   struct State {
     double force = 0.0;   // N/m

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdlib>
 
 #include "core/parallel.hpp"
 #include "sim/tree_pair_search.hpp"

@@ -133,16 +133,15 @@ std::vector<SegmentLinkPair> overlapping_link_pairs(const btDbvt& tree, const st
   if (tree.m_root == nullptr || links.empty()) return pairs;
   std::vector<const btDbvtNode*> roots;
   subtrees(tree.m_root, segments >= kParallelMinItems ? kTaskDepth : 0, roots);
-  std::vector<int> task_link;  // per task: index in `links`, and its subtree
-  std::vector<const btDbvtNode*> task_root;
-  for (std::size_t l = 0; l < links.size(); ++l) {
-    for (const btDbvtNode* r : roots) {
-      if (!Intersect(r->volume, links[l].volume)) continue;
-      task_root.push_back(r);
-      task_link.push_back(static_cast<int>(l));
-    }
-  }
-  const auto task_count = static_cast<long>(task_root.size());
+  struct Task {
+    const btDbvtNode* subtree;
+    const LinkBox* box;
+  };
+  std::vector<Task> tasks;
+  for (const LinkBox& box : links)
+    for (const btDbvtNode* r : roots)
+      if (Intersect(r->volume, box.volume)) tasks.push_back({r, &box});
+  const auto task_count = static_cast<long>(tasks.size());
   const int threads = segments >= kParallelMinItems ? omp_get_max_threads() : 1;
   std::vector<std::vector<SegmentLinkPair>> found(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads) if(threads > 1)
@@ -155,9 +154,8 @@ std::vector<SegmentLinkPair> overlapping_link_pairs(const btDbvt& tree, const st
 #pragma omp for schedule(dynamic, 1)
     for (long t = 0; t < task_count; ++t) {
       hits.clear();
-      const LinkBox& box = links[static_cast<std::size_t>(task_link[t])];
-      tree.collideTVNoStackAlloc(task_root[t], box.volume, stack, collect);
-      for (const int s : hits) mine.push_back({s, box.link});
+      tree.collideTVNoStackAlloc(tasks[t].subtree, tasks[t].box->volume, stack, collect);
+      for (const int s : hits) mine.push_back({s, tasks[t].box->link});
     }
     found[static_cast<std::size_t>(omp_get_thread_num())] = std::move(mine);
   }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "contact_test_support.hpp"
@@ -63,19 +64,23 @@ TEST_P(PlasticBranch, SlopeIsTheDerivativeOfForce) {
   EXPECT_EQ(set.slope(0.5 * d_p, d_max), 0.0);
 }
 
-TEST_P(PlasticBranch, BranchEvaluationEqualsTheDirectOne) {
-  // evaluate(d, branch(d_max)) caches f_v(d_max) and d_p: the same state on every branch and
-  // on the virgin curve past d_max, including below the elastic limit and at d = 0.
+TEST_P(PlasticBranch, EvaluateEqualsForceSlopeAndStoredEnergy) {
+  // evaluate(d, d_max) and evaluate(d, branch(d_max)) (f_v(d_max) and d_p looked up once)
+  // give what force(), slope() and stored_energy() give one by one, on every branch, on the
+  // virgin curve past d_max, below the elastic limit, at d = 0 and below.
   const PlasticCurveSet set(example_virgin(), example_plasticity(GetParam()));
+  auto near = [](double x, double y) { return std::abs(x - y) <= 1e-14 * std::max(std::abs(y), 1e-300); };
   for (double d_max : {0.0, 4e-5, 3e-4, 1e-3}) {
     const PlasticCurveSet::Branch b = set.branch(d_max);
-    EXPECT_EQ(set.zero_force_limit(b), set.zero_force_limit(d_max));
     for (double frac : {-0.1, 0.0, 0.3, 0.5, 0.7, 0.999, 1.0, 1.3}) {
       const double d = frac * std::max(d_max, 1e-4);
-      const PlasticCurveSet::State direct = set.evaluate(d, d_max), cached = set.evaluate(d, b);
-      EXPECT_EQ(cached.force, direct.force) << "d_max " << d_max << " d " << d;
-      EXPECT_EQ(cached.slope, direct.slope) << "d_max " << d_max << " d " << d;
-      EXPECT_EQ(cached.energy, direct.energy) << "d_max " << d_max << " d " << d;
+      const double f = set.force(d, d_max), k = set.slope(d, d_max);
+      const double e = d > 0.0 ? set.stored_energy(d, d_max) : 0.0;
+      for (const PlasticCurveSet::State& s : {set.evaluate(d, d_max), set.evaluate(d, b)}) {
+        EXPECT_TRUE(near(s.force, f)) << "d_max " << d_max << " d " << d << ": " << s.force << " vs " << f;
+        EXPECT_TRUE(near(s.slope, k)) << "d_max " << d_max << " d " << d << ": " << s.slope << " vs " << k;
+        EXPECT_TRUE(near(s.energy, e)) << "d_max " << d_max << " d " << d << ": " << s.energy << " vs " << e;
+      }
     }
   }
 }
