@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/parallel.hpp"
 #include "sim/axis_quadrature.hpp"
@@ -55,11 +56,18 @@ class DemContactStage final : public ContactStage {
   // Candidate triangles of the link contacts, per rebuilding thread, valid until the next rebuild.
   std::vector<std::vector<int>> triangles_by_thread_;
   std::vector<SegmentAxis> axes_;  // per segment, this step
-  std::vector<ContactResult> results_;
+  // This step's result per contact: a flag, and the forces only where it is set (80 % of the
+  // candidates do not touch; the gather reads the flags, not 100-byte results).
+  struct ContactForces {
+    Vec3 force_a, torque_a, force_b, torque_b;  // N, N m (ContactResult)
+  };
+  std::vector<std::uint8_t> active_;
+  std::vector<ContactForces> forces_;
   // Power sums per block of kPowerBlock contacts, each summed in contact order, then the
   // blocks in block order: the same sums for any thread count, without a serial pass over
   // all results.
   static constexpr long kPowerBlock = 256;
+  static constexpr long kPrefetchAhead = 8;  // contacts
   std::vector<ContactPower> block_power_;
   std::size_t first_link_contact_ = 0;  // contacts_[first_link_contact_, end) are link contacts
   std::vector<std::vector<HistoryCandidate>> history_by_thread_;  // this step's candidates
@@ -173,7 +181,8 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
     seg_entries_[fill[contacts_[k].a]++] = static_cast<int>(2 * k);
     if (contacts_[k].b >= 0) seg_entries_[fill[contacts_[k].b]++] = static_cast<int>(2 * k + 1);
   }
-  results_.resize(contacts_.size());
+  active_.resize(contacts_.size());
+  forces_.resize(contacts_.size());
 }
 
 ContactPower DemContactStage::compute(const Model& model, State& state, StageTimer& timer,
@@ -195,20 +204,22 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
 #pragma omp parallel num_threads(threads) if(threads > 1)
     {
       AxisQuadrature q;
+      ContactResult r;
       std::vector<HistoryCandidate>& history = history_by_thread_[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 1)
       for (long block = 0; block < blocks; ++block) {
         ContactPower sums;
         for (long k = block * kPowerBlock; k < std::min(count, (block + 1) * kPowerBlock); ++k) {
           const CandidateContact& c = contacts_[k];
-          ContactResult& r = results_[k];
+          // The partner's axis is a random access (contacts are in the order of a): ask for
+          // it a few contacts ahead.
+          if (k + kPrefetchAhead < count && contacts_[k + kPrefetchAhead].b >= 0)
+            __builtin_prefetch(&axes_[contacts_[k + kPrefetchAhead].b]);
+          active_[k] = 0;
           PartnerMotion partner;
           if (c.b >= 0) {
             stem_pair_quadrature(model, axes_, c.a, c.b, q);
-            if (q.count == 0) {
-              r.active = false;
-              continue;
-            }
+            if (q.count == 0) continue;
             partner.reference = state.position[c.b];
             partner.velocity = state.velocity[c.b];
             partner.angular_velocity = state.angular_velocity[c.b];
@@ -227,6 +238,8 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
           evaluate_contact(model, state, c.a, partner, c.laws, q, step, r, history);
           sums.elastic_energy += r.elastic_energy;
           if (!r.active) continue;
+          active_[k] = 1;
+          forces_[k] = {r.force_a, r.torque_a, r.force_b, r.torque_b};
           ++sums.contact_count;
           sums.elastic_absorbed += r.elastic_power;
           sums.damping += r.damping_power;
@@ -251,8 +264,9 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
   for (long s = 0; s < n; ++s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = seg_offsets_[s]; e < seg_offsets_[s + 1]; ++e) {
-      const ContactResult& r = results_[seg_entries_[e] / 2];
-      if (!r.active) continue;
+      const int k = seg_entries_[e] / 2;
+      if (!active_[k]) continue;
+      const ContactForces& r = forces_[k];
       if (seg_entries_[e] % 2 == 0) {
         f += r.force_a;
         t += r.torque_a;
@@ -274,11 +288,10 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
   }
   for (LinkLoad& l : link_loads_) l = LinkLoad{};
   for (std::size_t k = first_link_contact_; k < contacts_.size(); ++k) {
-    const ContactResult& r = results_[k];
     const int sensor = link_sensor_[contacts_[k].link];
-    if (!r.active || sensor < 0) continue;
-    link_loads_[sensor].force += r.force_b;
-    link_loads_[sensor].torque += r.torque_b;
+    if (!active_[k] || sensor < 0) continue;
+    link_loads_[sensor].force += forces_[k].force_b;
+    link_loads_[sensor].torque += forces_[k].torque_b;
   }
 }
 
