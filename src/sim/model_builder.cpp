@@ -75,12 +75,23 @@ BuiltScenario build_scenario(const Scenario& sc) {
                        "the name of a material defined under materials", group.material);
     }
     const MaterialSpec& material = sc.materials.at(group.material);
+    std::vector<StemProperties> props(group.count);
+    std::vector<StemPose> poses(group.count);
+    std::vector<Vec3> centres(group.count);
     for (int k = 0; k < group.count; ++k) {
-      const StemProperties props = sample_stem(group, rng);
-      const StemPose pose =
-          place_stem(group.placement, k, props, group.curvature_direction, placed, rng);
-      const int stem = append_stem(group, static_cast<int>(g), it->second, material, props, pose,
-                                   model, state);
+      props[k] = sample_stem(group, rng);
+      poses[k] = place_stem(group.placement, k, props[k], group.curvature_direction, placed, rng);
+      centres[k] = poses[k].start + 0.5 * props[k].length * poses[k].direction.normalized();
+    }
+    // A random fill is numbered along a space-filling curve (neighbours in space are
+    // neighbours in memory); a line keeps its order.
+    std::vector<int> order(group.count);
+    for (int k = 0; k < group.count; ++k) order[k] = k;
+    if (group.placement.type == PlacementSpec::Type::Fill)
+      order = morton_order(centres, group.placement.region);
+    for (const int k : order) {
+      const int stem = append_stem(group, static_cast<int>(g), it->second, material, props[k],
+                                   poses[k], model, state);
       for (const SupportSpec& s : group.supports) append_support(s, stem, material, model, state);
       for (const PointLoadSpec& l : group.loads) append_point_load(l, stem, model);
     }

@@ -1,6 +1,9 @@
 #include "sim/stem_placement.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <numeric>
 #include <numbers>
 
 #include "core/input_error.hpp"
@@ -30,7 +33,34 @@ PlacedStem bounding_capsule(const StemPose& pose, const StemProperties& p) {
   return {pose.start, pose.start + p.length * pose.direction.normalized(), radius};
 }
 
+/// The bits of a 21-bit coordinate spread to every third bit of a 63-bit key.
+std::uint64_t spread_bits(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
 }  // namespace
+
+std::vector<int> morton_order(const std::vector<Vec3>& points, const Box& region) {
+  constexpr double kCells = (1 << 21) - 1;
+  const Vec3 extent = (region.hi - region.lo).cwiseMax(Vec3::Constant(1e-300));
+  std::vector<std::uint64_t> key(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 u = ((points[i] - region.lo).cwiseQuotient(extent)).cwiseMax(0.0).cwiseMin(1.0);
+    key[i] = spread_bits(static_cast<std::uint64_t>(u.x() * kCells)) |
+             spread_bits(static_cast<std::uint64_t>(u.y() * kCells)) << 1 |
+             spread_bits(static_cast<std::uint64_t>(u.z() * kCells)) << 2;
+  }
+  std::vector<int> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return key[x] < key[y]; });
+  return order;
+}
 
 StemPose place_stem(const PlacementSpec& placement, int index, const StemProperties& props,
                     const Vec3& curvature_direction, std::vector<PlacedStem>& placed,

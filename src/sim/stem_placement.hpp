@@ -22,4 +22,10 @@ StemPose place_stem(const PlacementSpec& placement, int index, const StemPropert
                     const Vec3& curvature_direction, std::vector<PlacedStem>& placed,
                     std::mt19937_64& rng);
 
+/// The order of `points` along a Morton (Z-order) curve through the box `region`: points
+/// close in space come close in the order. A fill group's stems are numbered in this order of
+/// their centres, so that stems touching each other also lie close in memory (their contact
+/// partners' data is then mostly in cache).
+std::vector<int> morton_order(const std::vector<Vec3>& points, const Box& region);
+
 }  // namespace stemsim

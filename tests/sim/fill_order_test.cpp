@@ -1,0 +1,97 @@
+// A random fill is numbered along a Morton curve (sim/stem_placement.hpp): stems close in
+// space get close numbers, so contact partners' data lies close in memory.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "sim/model_builder.hpp"
+#include "sim/stem_placement.hpp"
+
+namespace stemsim {
+namespace {
+
+TEST(MortonOrder, EveryAlignedOctantOfAGridIsOneRunOfTheOrder) {
+  // 8 x 8 x 8 cell centres in the unit box, listed in a shuffled order.
+  std::vector<Vec3> points;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 8; ++k) points.emplace_back((i + 0.5) / 8, (j + 0.5) / 8, (k + 0.5) / 8);
+  std::mt19937_64 rng(3);
+  std::shuffle(points.begin(), points.end(), rng);
+  const std::vector<int> order = morton_order(points, Box{Vec3::Zero(), Vec3::Ones()});
+
+  ASSERT_EQ(order.size(), points.size());
+  EXPECT_EQ(std::set<int>(order.begin(), order.end()).size(), points.size());  // a permutation
+  // Blocks of 2^(3 level) points of the order fill one aligned cube of side 2^level cells.
+  for (int level = 1; level <= 3; ++level) {
+    const int run = 1 << (3 * level), side = 1 << level;
+    for (std::size_t first = 0; first < order.size(); first += run) {
+      std::set<std::array<int, 3>> cubes;
+      for (std::size_t r = first; r < first + run; ++r) {
+        const Vec3& p = points[order[r]];
+        cubes.insert({static_cast<int>(p.x() * 8) / side, static_cast<int>(p.y() * 8) / side,
+                      static_cast<int>(p.z() * 8) / side});
+      }
+      EXPECT_EQ(cubes.size(), 1u) << "level " << level << ", run from " << first;
+    }
+  }
+}
+
+BuiltScenario fill_of(int stems) {
+  Scenario sc;
+  sc.name = "fill-order";
+  sc.file = "fill-order.yaml";
+  MaterialSpec wheat;
+  wheat.name = "wheat";
+  wheat.wall_density = 1500;
+  wheat.youngs_modulus = 5e9;
+  wheat.shear_modulus = 4e8;
+  sc.materials["wheat"] = wheat;
+  StemGroupSpec g;
+  g.material = "wheat";
+  g.count = stems;
+  g.segments = 4;
+  g.length = Distribution::constant(0.03);
+  g.outer_diameter = Distribution::constant(3.5e-3);
+  g.wall_thickness = Distribution::constant(0.5e-3);
+  g.placement.type = PlacementSpec::Type::Fill;
+  g.placement.region.lo = Vec3(0, 0, 0);
+  g.placement.region.hi = Vec3(0.15, 0.15, 0.15);
+  g.placement.random_orientation = true;
+  sc.stems.push_back(g);
+  sc.simulation.duration = 0.01;
+  sc.output.vtk = false;
+  return build_scenario(sc);
+}
+
+TEST(FillOrder, ConsecutiveStemsOfAFillAreNeighboursInSpace) {
+  const BuiltScenario b = fill_of(400);
+  const Model& m = *b.model;
+  ASSERT_EQ(m.stems.size(), 400u);
+  // Stem centres: the mean of its segment centres.
+  std::vector<Vec3> centre(m.stems.size(), Vec3::Zero());
+  std::vector<int> count(m.stems.size(), 0);
+  for (std::size_t s = 0; s < m.segments.size(); ++s) {
+    centre[m.segments.stem[s]] += b.state.position[s];
+    ++count[m.segments.stem[s]];
+  }
+  for (std::size_t i = 0; i < centre.size(); ++i) centre[i] /= count[i];
+  double consecutive = 0.0, all_pairs = 0.0;
+  long pairs = 0;
+  for (std::size_t i = 0; i + 1 < centre.size(); ++i) consecutive += (centre[i + 1] - centre[i]).norm();
+  consecutive /= static_cast<double>(centre.size() - 1);
+  for (std::size_t i = 0; i < centre.size(); ++i)
+    for (std::size_t j = i + 1; j < centre.size(); ++j, ++pairs) all_pairs += (centre[j] - centre[i]).norm();
+  all_pairs /= static_cast<double>(pairs);
+  // Random numbering would give consecutive ~ all_pairs (~0.5 of the box side); along a
+  // Morton curve 400 points in a cube are ~ side / 400^(1/3) apart, with a few long jumps.
+  std::cout << "consecutive " << consecutive << " m, all pairs " << all_pairs << " m\n";
+  EXPECT_LT(consecutive, 0.35 * all_pairs) << consecutive << " m vs " << all_pairs << " m";
+}
+
+}  // namespace
+}  // namespace stemsim
