@@ -39,6 +39,25 @@ bool clip_quadratic(double A, double B, double C, double& lo, double& hi) {
   return lo < hi;
 }
 
+/// True when both axis-end queries found the inside of the same triangle and every near
+/// triangle lies in that triangle's plane (normals and offsets equal to rounding).
+bool on_one_face(const TriangleMesh& mesh, const MeshPointQuery& first, const MeshPointQuery& last,
+                 const std::vector<int>& near) {
+  if (first.triangle < 0 || first.triangle != last.triangle ||
+      first.feature != TriangleFeature::Face || last.feature != TriangleFeature::Face)
+    return false;
+  constexpr double kParallel = 1e-12;  // 1 - cos of the angle between normals
+  constexpr double kOffset = 1e-12;    // m, between planes
+  const Vec3& n = mesh.face_normal(first.triangle);
+  const Vec3& a = mesh.vertices()[mesh.triangles()[first.triangle][0]];
+  for (const int t : near) {
+    if (t == first.triangle) continue;
+    if (mesh.face_normal(t).dot(n) < 1.0 - kParallel) return false;
+    if (std::abs(n.dot(mesh.vertices()[mesh.triangles()[t][0]] - a)) > kOffset) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void compute_segment_axes(const Model& model, const State& state, std::vector<SegmentAxis>& axes) {
@@ -98,7 +117,11 @@ void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& ax
   }
   const int k = model.stations_per_segment;
   const double station_length = A.length / k;
-  for (int st = 0; st < k; ++st) {
+  // Only the stations the contact interval [lo, hi] reaches.
+  const int st_first = std::clamp(static_cast<int>(lo / station_length), 0, k - 1);
+  const int st_last = std::clamp(static_cast<int>(hi / station_length), 0, k - 1);
+  const double stations_per_length_b = k / B.length;  // 1/m
+  for (int st = st_first; st <= st_last; ++st) {
     const double s_lo = std::max(lo, st * station_length);
     const double s_hi = std::min(hi, (st + 1) * station_length);
     if (s_hi <= s_lo) continue;
@@ -115,11 +138,11 @@ void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& ax
       AxisPoint& p = q.points[q.count++];
       p.weight = half * kGauss3Weight[g];
       p.overlap = overlap;
-      p.normal = gap / dist;
+      p.normal = gap * (1.0 / dist);
       p.point_a = pa;
       p.point_b = pb;
       p.station_a = a * k + st;
-      p.station_b = station_at(model, b, t / B.length);
+      p.station_b = b * k + std::clamp(static_cast<int>(t * stations_per_length_b), 0, k - 1);
     }
   }
 }
@@ -160,20 +183,48 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
   // Overlap d = R - signed distance, and the normal, at each sample (link frame).
   std::array<double, 2 * 16 + 1> overlap{};
   std::array<Vec3, 2 * 16 + 1> normal, surface;
-  bool any = false;
-  for (int i = 0; i < samples; ++i) {
-    const Vec3 p = start_local + (i * h) * dir_local;
+  auto query = [&](const Vec3& p) {
     MeshPointQuery m = mesh.closest_on_mesh(p, near);
     if (!std::isfinite(m.signed_distance)) m = mesh.closest_on_mesh(p, candidates);
-    overlap[i] = R - m.signed_distance;
-    normal[i] = m.normal;
-    surface[i] = m.point;
-    any = any || overlap[i] > 0.0;
+    return m;
+  };
+  const MeshPointQuery first = query(start_local), last = query(end_local);
+  if (on_one_face(mesh, first, last, near)) {
+    // Both ends over the inside of one triangle, and every near triangle in its plane (a
+    // segment lying on a flat plate): the projection of the whole axis lies in that triangle
+    // (it is convex), no near triangle is closer than the plane, so the signed distance is the
+    // plane's, linear along the axis, with the face normal and the projection as closest
+    // point: exact, from two queries instead of 2k + 1.
+    const Vec3& n = mesh.face_normal(first.triangle);
+    const Vec3& a = vtx[tri[first.triangle][0]];
+    for (int i = 0; i < samples; ++i) {
+      const Vec3 p = start_local + (i * h) * dir_local;
+      const double height = n.dot(p - a);  // m, signed distance to the face
+      overlap[i] = R - height;
+      normal[i] = n;
+      surface[i] = p - height * n;
+    }
+  } else {
+    for (int i = 0; i < samples; ++i) {
+      const MeshPointQuery m =
+          i == 0 ? first : (i == samples - 1 ? last : query(start_local + (i * h) * dir_local));
+      overlap[i] = R - m.signed_distance;
+      normal[i] = m.normal;
+      surface[i] = m.point;
+    }
   }
+  bool any = false;
+  for (int i = 0; i < samples; ++i) any = any || overlap[i] > 0.0;
   if (!any) return;
   // d is linear between samples, so its largest value is at a sample (point laws).
   for (int i = 0; i < samples; ++i) q.deepest = std::max(q.deepest, overlap[i]);
+  // Normals and surface points to the world once per sample: the pose is affine, so it
+  // commutes with the interpolation below (and a rotation with the normalisation).
   const Mat3 rot = link_pose.linear();
+  for (int i = 0; i < samples; ++i) {
+    normal[i] = rot * normal[i];
+    surface[i] = link_pose * surface[i];
+  }
   for (int i = 0; i + 1 < samples; ++i) {
     const double d0 = overlap[i], d1 = overlap[i + 1];
     if (d0 <= 0.0 && d1 <= 0.0) continue;
@@ -186,17 +237,20 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
       const double u = u_mid + u_half * kGauss2Node[g];
       const double d = d0 + u * (d1 - d0);
       if (d <= 0.0) continue;
-      Vec3 n = (1.0 - u) * normal[i] + u * normal[i + 1];
-      const double nn = n.norm();
-      if (nn <= 1e-300) continue;
-      n /= nn;
+      Vec3 n = normal[i];  // unit; on one face both samples have the same normal
+      if (normal[i + 1] != normal[i]) {
+        n = (1.0 - u) * normal[i] + u * normal[i + 1];
+        const double nn = n.norm();
+        if (nn <= 1e-300) continue;
+        n /= nn;
+      }
       const double s = (i + u) * h;
       AxisPoint& p = q.points[q.count++];
       p.weight = u_half * h;
       p.overlap = d;
-      p.normal = rot * n;
+      p.normal = n;
       p.point_a = A.start + s * A.direction;
-      p.point_b = link_pose * Vec3((1.0 - u) * surface[i] + u * surface[i + 1]);
+      p.point_b = (1.0 - u) * surface[i] + u * surface[i + 1];
       p.station_a = station_at(model, segment, s / A.length);
       p.station_b = -1;
     }

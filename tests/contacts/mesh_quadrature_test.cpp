@@ -1,0 +1,92 @@
+// physics.md §2: the line integration of a segment against a machine mesh is exact on a flat
+// plate, both where the whole segment lies over one triangle (two distance queries, the plane
+// interpolated) and where it crosses many triangles (a query per station end and midpoint),
+// also for a plate moved and turned in the world.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/mesh_primitives.hpp"
+#include "sim/axis_quadrature.hpp"
+
+namespace stemsim {
+namespace {
+
+constexpr double kRadius = 1.75e-3;      // m
+constexpr double kHalfLength = 2.5e-3;   // m
+constexpr double kPlate = 0.1;           // m, side of the plate mesh
+
+Model one_segment_model() {
+  Model m;
+  m.stations_per_segment = 4;
+  m.segments.mass = {1e-4};
+  m.segments.inertia_body = {Vec3::Ones()};
+  m.segments.half_length = {kHalfLength};
+  m.segments.radius = {kRadius};
+  m.segments.wall = {0.5e-3};
+  m.segments.stem = {0};
+  m.segments.index_in_stem = {0};
+  return m;
+}
+
+struct Case {
+  const char* name;
+  int cells;           // plate grid: cells x cells squares
+  Vec3 centre_local;   // m, segment centre in the plate frame (plate spans [0, kPlate]^2)
+  double yaw;          // rad, in the plate plane
+  double rise;         // m, height of the far end over the near end
+};
+
+TEST(MeshQuadrature, ExactOnAFlatPlateOverOneTriangleAndAcrossMany) {
+  const Model m = one_segment_model();
+  // The plate turned and moved in the world.
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  pose.translation() = Vec3(0.3, -0.2, 0.05);
+  const double centre_height = kRadius - 2e-4;  // m
+  const Case cases[] = {
+      {"inside one of 2 triangles", 1, Vec3(0.07, 0.02, centre_height), 0.3, 1e-4},
+      {"across a 40 x 40 grid", 40, Vec3(0.0512, 0.0487, centre_height), 0.7, 1e-4},
+      {"across the 2-triangle diagonal", 1, Vec3(0.05, 0.05, centre_height), 2.0, -3e-4},
+      {"partly lifted off, 40 x 40", 40, Vec3(0.031, 0.062, centre_height), 1.1, 6e-4},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const TriangleMesh mesh = make_plate_mesh(kPlate, kPlate, c.cells, c.cells);
+    const double along = 2.0 * kHalfLength;
+    const Vec3 dir_local =
+        Vec3(std::cos(c.yaw) * std::sqrt(along * along - c.rise * c.rise) / along,
+             std::sin(c.yaw) * std::sqrt(along * along - c.rise * c.rise) / along, c.rise / along);
+    const Vec3 start_local = c.centre_local - kHalfLength * dir_local;
+    SegmentAxis axis{pose * start_local, pose.linear() * dir_local, along};
+    std::vector<int> all(mesh.triangle_count());
+    for (int t = 0; t < mesh.triangle_count(); ++t) all[t] = t;
+    AxisQuadrature q;
+    mesh_quadrature(m, axis, 0, mesh, pose, all, q);
+    ASSERT_GT(q.count, 0);
+
+    // Overlap d(s) = R - z(s), z linear from z0 at s = 0: the integral of d over d > 0.
+    const double z0 = start_local.z(), slope = dir_local.z();  // m, m/m
+    double s_end = along;
+    if (slope > 0.0) s_end = std::min(along, (kRadius - z0) / slope);
+    const double d0 = kRadius - z0, d1 = kRadius - (z0 + slope * s_end);
+    const double integral = 0.5 * (d0 + d1) * s_end;  // m^2, d linear on [0, s_end]
+    double sum = 0.0;
+    const Vec3 plate_normal = pose.linear() * Vec3::UnitZ();
+    for (int i = 0; i < q.count; ++i) {
+      const AxisPoint& p = q.points[i];
+      sum += p.weight * p.overlap;
+      EXPECT_NEAR((p.normal - plate_normal).norm(), 0.0, 1e-12);
+      const Vec3 b_local = pose.inverse() * p.point_b;
+      EXPECT_NEAR(b_local.z(), 0.0, 1e-15);  // on the plate
+      const Vec3 a_local = pose.inverse() * p.point_a;
+      EXPECT_NEAR(p.overlap, kRadius - a_local.z(), 1e-15);
+      EXPECT_NEAR((b_local - a_local).head<2>().norm(), 0.0, 1e-15);  // straight below
+    }
+    EXPECT_NEAR(sum, integral, 1e-12 * integral);
+    EXPECT_NEAR(q.deepest, std::max(d0, d1), 1e-15);
+  }
+}
+
+}  // namespace
+}  // namespace stemsim
