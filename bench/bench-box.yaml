@@ -30,7 +30,7 @@ stems:
       orientation: random
     initial_velocity: [0, 0, -1.0]
 simulation:
-  duration: 1.0
+  duration: 0.1               # s: the benchmark runs ~0.06 s; the plate's travel (URDF limit -0.2 m) allows 0.13 s
   time_step: auto
   mass_scaling: 1.0e6
   gravity: [0, 0, -9.81]

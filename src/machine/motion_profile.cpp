@@ -129,6 +129,51 @@ double MotionProfile::duration_hint() const {
   return 0.0;
 }
 
+MotionProfile::Range MotionProfile::position_range(double t_end) const {
+  std::vector<double> times = {0.0, t_end};
+  const double t0 = spec_.start_time;
+  auto add = [&](double tau) {
+    if (t0 + tau >= 0.0 && t0 + tau <= t_end) times.push_back(t0 + tau);
+  };
+  add(0.0);
+  switch (spec_.type) {
+    case Type::Cycles:
+      for (const double tau : turn_time_) add(tau);
+      break;
+    case Type::Table:
+      for (const double tau : spec_.table_time) add(tau);
+      break;
+    case Type::Crank: {
+      // dx/dtheta = -r sin(theta) (1 + r cos(theta) / sqrt(l^2 - r^2 sin^2 theta)) vanishes
+      // only at sin(theta) = 0 (the bracket is positive for l > r): the dead centres k pi.
+      const double omega = 2.0 * std::numbers::pi * spec_.rpm / 60.0;  // rad/s
+      if (omega > 0.0) {
+        const double theta_end = spec_.phase + omega * std::max(0.0, t_end - t0);
+        for (double k = std::ceil(spec_.phase / std::numbers::pi); k * std::numbers::pi <= theta_end; k += 1.0)
+          add((k * std::numbers::pi - spec_.phase) / omega);
+      }
+      break;
+    }
+    case Type::Ramp:
+    case Type::Hold:
+      break;
+  }
+  Range r;
+  r.lowest = r.highest = position(0.0);
+  for (const double t : times) {
+    const double x = position(t);
+    if (x < r.lowest) {
+      r.lowest = x;
+      r.t_lowest = t;
+    }
+    if (x > r.highest) {
+      r.highest = x;
+      r.t_highest = t;
+    }
+  }
+  return r;
+}
+
 double MotionProfile::cycles_position(double tau) const {
   // Half-cycle k runs from turn_time_[k-1] to turn_time_[k]: outward when k is even.
   const auto it = std::upper_bound(turn_time_.begin(), turn_time_.end(), tau);

@@ -33,6 +33,15 @@ class MotionProfile {
   /// cycle, last table row, one crank revolution; 0 for ramp and hold (no natural end).
   double duration_hint() const;
 
+  /// Smallest and largest position over [0, t_end] (s) and when they are reached: exact, from
+  /// the times where the profile can turn (start, cycle turns, table rows, crank dead
+  /// centres, the ends), between which it is monotone.
+  struct Range {
+    double lowest = 0.0, highest = 0.0;  // m or rad
+    double t_lowest = 0.0, t_highest = 0.0;  // s
+  };
+  Range position_range(double t_end) const;
+
   const MotionProfileSpec& spec() const { return spec_; }
 
  private:

@@ -1,6 +1,10 @@
 // Joins contacts and machines to the model (physics.md §2-4): loads the URDF, binds the
 // scenario's motions to joints, compiles the contact material matrix.
+#include <algorithm>
+#include <cmath>
 #include <set>
+
+#include <fmt/format.h>
 
 #include "core/input_error.hpp"
 #include "machine/urdf_machine.hpp"
@@ -13,6 +17,27 @@ namespace stemsim {
 namespace {
 
 constexpr const char* kDefaultLinkMaterial = "steel";
+
+/// A motion may not take its joint past the URDF <limit lower upper> within the run (the
+/// machine cannot go there: a stroke longer than the part's travel is a scenario error). A
+/// zero range (lower = upper, urdfdom's value when the attributes are left out) and a
+/// continuous joint have no position limit.
+void check_within_limits(const Scenario& sc, const MachineJoint& joint, const MotionProfile& motion,
+                         const std::string& key, int line) {
+  if (!(joint.upper > joint.lower)) return;
+  const MotionProfile::Range r = motion.position_range(sc.simulation.duration);
+  const double tolerance = 1e-9 * std::max({1.0, std::abs(joint.lower), std::abs(joint.upper)});
+  const char* unit = joint.type == JointType::Revolute ? "rad" : "m";
+  auto fail = [&](double x, double t) {
+    throw InputError(sc.file, line, key,
+                     fmt::format("a motion within the limits of joint {} in {}: [{:.6g}, {:.6g}] {} "
+                                 "(or a shorter simulation.duration)",
+                                 joint.name, sc.machine_file, joint.lower, joint.upper, unit),
+                     fmt::format("{:.6g} {} at t = {:.6g} s", x, unit, t));
+  };
+  if (r.lowest < joint.lower - tolerance) fail(r.lowest, r.t_lowest);
+  if (r.highest > joint.upper + tolerance) fail(r.highest, r.t_highest);
+}
 
 std::shared_ptr<MachineModel> load_machine(const Scenario& sc) {
   auto machine = std::make_shared<MachineModel>();
@@ -56,6 +81,10 @@ std::shared_ptr<MachineModel> load_machine(const Scenario& sc) {
       throw InputError(sc.file, line, key, "a prismatic or revolute joint", m.joint + " is fixed");
     }
     machine->joint_motion[j].emplace(m.profile);
+    const SourceRef& at = m.profile.source;
+    check_within_limits(sc, d.joints[j], *machine->joint_motion[j],
+                        at.key.empty() ? "motion." + std::to_string(i) + ".profile" : at.key,
+                        at.line > 0 ? at.line : line);
   }
 
   // A link moves when a driven joint lies on its chain to the root (joints are in topological

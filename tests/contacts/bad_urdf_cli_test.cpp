@@ -1,5 +1,5 @@
 // Issue 3 / interface.md: a bad machine through the command line (malformed XML, a missing
-// mesh file, an unknown joint in `motion`) exits with code 2 and a message on stderr that
+// mesh file, an unknown joint in `motion`, a motion past the joint's URDF limit) exits with code 2 and a message on stderr that
 // names the file and line, the element or key, and the reason; nothing is written.
 #include <gtest/gtest.h>
 
@@ -59,8 +59,19 @@ TEST(BadUrdfCli, UnknownJointInMotionNamesTheScenarioKeyAndTheKnownJoints) {
                                  "a movable joint of", "top_plate_slide"});
 }
 
+TEST(BadUrdfCli, MotionPastTheJointLimitNamesTheKeyTheLimitAndWhenItIsReached) {
+  const BadInput b = run_bad("beyond-limit.yaml");
+  EXPECT_EQ(b.result.exit_code, 2);
+  EXPECT_FALSE(b.wrote_outputs);
+  const std::string scenario = (data_dir() / "beyond-limit.yaml").string();
+  // -0.005 m/s for 1 s: -0.005 m at t = 1 s, below the lower limit -0.0035 m.
+  expect_mentions(b.result.err, {scenario + ":7:", "motion.0.profile", "top_plate_slide",
+                                 "plate-press.urdf", "[-0.0035, 0.05] m", "-0.005 m at t = 1 s"});
+}
+
 TEST(BadUrdfCli, CheckRejectsTheSameInputsWithCode2) {
-  for (const char* scenario : {"malformed-urdf.yaml", "missing-mesh.yaml", "unknown-joint.yaml"}) {
+  for (const char* scenario : {"malformed-urdf.yaml", "missing-mesh.yaml", "unknown-joint.yaml",
+                               "beyond-limit.yaml"}) {
     const CliResult r = run_stemsim_args({"check", (data_dir() / scenario).string()});
     EXPECT_EQ(r.exit_code, 2) << scenario;
     EXPECT_NE(r.err.find("error: "), std::string::npos) << scenario << ": " << r.err;

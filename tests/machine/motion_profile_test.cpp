@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
+#include <algorithm>
 
 #include "core/input_error.hpp"
 
@@ -149,6 +152,62 @@ TEST(MotionProfile, ImpossibleSpecsAreInputErrorsAtTheSource) {
   table.table_time = {0.0, 0.0};
   table.table_position = {0.0, 1.0};
   EXPECT_THROW(MotionProfile{table}, InputError);
+}
+
+/// The extremes of the position over [0, t_end] by dense sampling (a lower bound on the range).
+MotionProfile::Range sampled_range(const MotionProfile& p, double t_end) {
+  MotionProfile::Range r;
+  r.lowest = r.highest = p.position(0.0);
+  for (int i = 0; i <= 200000; ++i) {
+    const double t = t_end * i / 200000.0;
+    r.lowest = std::min(r.lowest, p.position(t));
+    r.highest = std::max(r.highest, p.position(t));
+  }
+  return r;
+}
+
+TEST(MotionProfile, PositionRangeIsTheExactExtremeOfEveryProfile) {
+  std::vector<std::pair<const char*, MotionProfileSpec>> cases;
+  MotionProfileSpec ramp = spec_of(Type::Ramp);
+  ramp.velocity = -0.005;
+  ramp.start_time = 0.1;
+  cases.emplace_back("ramp", ramp);
+  MotionProfileSpec cycles = spec_of(Type::Cycles);
+  cycles.velocity = -0.005;
+  cycles.amplitudes = {0.0004, 0.0012, 0.0008};
+  cases.emplace_back("cycles", cycles);
+  MotionProfileSpec table = spec_of(Type::Table);
+  table.table_time = {0.0, 0.1, 0.25, 0.3};
+  table.table_position = {0.0, 0.004, -0.002, 0.001};
+  table.start_time = 0.05;
+  cases.emplace_back("table", table);
+  MotionProfileSpec crank = spec_of(Type::Crank);
+  crank.radius = 0.35;
+  crank.rod = 1.2;
+  crank.rpm = 90;
+  crank.phase = 0.4;
+  cases.emplace_back("crank", crank);
+  for (const auto& [name, spec] : cases) {
+    SCOPED_TRACE(name);
+    const MotionProfile p(spec);
+    for (const double t_end : {0.07, 0.33, 0.5, 1.3}) {
+      const MotionProfile::Range exact = p.position_range(t_end);
+      const MotionProfile::Range sampled = sampled_range(p, t_end);
+      // Never narrower than any sample, and reached where it says (so not wider either).
+      EXPECT_LE(exact.lowest, sampled.lowest + 1e-15) << t_end;
+      EXPECT_GE(exact.highest, sampled.highest - 1e-15) << t_end;
+      EXPECT_NEAR(sampled.lowest, exact.lowest, 1e-7) << t_end;
+      EXPECT_NEAR(sampled.highest, exact.highest, 1e-7) << t_end;
+      EXPECT_EQ(p.position(exact.t_lowest), exact.lowest);
+      EXPECT_EQ(p.position(exact.t_highest), exact.highest);
+    }
+  }
+  // A crank from top dead centre over a whole turn: the stroke is exactly [-2 r, 0].
+  crank.phase = 0.0;
+  const MotionProfile::Range turn = MotionProfile(crank).position_range(60.0 / 90.0);
+  EXPECT_NEAR(turn.lowest, -0.7, 1e-12);
+  EXPECT_NEAR(turn.t_lowest, 0.5 * 60.0 / 90.0, 1e-12);
+  EXPECT_EQ(turn.highest, 0.0);
 }
 
 }  // namespace
