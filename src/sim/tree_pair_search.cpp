@@ -5,7 +5,6 @@
 #include <cstdlib>
 
 #include "core/parallel.hpp"
-#include "/tmp/probe.hpp"
 
 namespace stemsim {
 
@@ -90,7 +89,6 @@ void subtrees(const btDbvtNode* node, int depth, std::vector<const btDbvtNode*>&
 
 std::vector<SegmentPair> overlapping_segment_pairs(btDbvt& tree, const SegmentParams& seg) {
   const auto n = static_cast<long>(seg.size());
-  auto* p1 = new ProbeT{"collide"};
   std::vector<NodePair> tasks;
   if (tree.m_root != nullptr) self_tasks(tree.m_root, n >= kParallelMinItems ? kTaskDepth : 0, tasks);
   const auto task_count = static_cast<long>(tasks.size());
@@ -110,7 +108,6 @@ std::vector<SegmentPair> overlapping_segment_pairs(btDbvt& tree, const SegmentPa
       tree.collideTT(tasks[t].first, tasks[t].second, collect);
     found[static_cast<std::size_t>(omp_get_thread_num())] = std::move(mine);
   }
-  delete p1; p1 = new ProbeT{"sort"};
   // Counting sort by a, then each a's few partners by b.
   std::vector<long> start(static_cast<std::size_t>(n) + 1, 0);
   for (const auto& list : found)
@@ -127,7 +124,6 @@ std::vector<SegmentPair> overlapping_segment_pairs(btDbvt& tree, const SegmentPa
     std::sort(pairs.begin() + start[a], pairs.begin() + start[a + 1],
               [](const SegmentPair& x, const SegmentPair& y) { return x.b < y.b; });
   }
-  delete p1;
   return pairs;
 }
 
