@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 namespace stemsim {
@@ -49,6 +50,54 @@ void append_in_index_order(long n, Emit&& emit, std::vector<Item>& all,
   for (const auto& b : blocks) total += b.size();
   if (all.capacity() < total) all.reserve(total + total / 8);  // room for the next rebuild
   for (int t : order) all.insert(all.end(), blocks[t].begin(), blocks[t].end());
+}
+
+/// Counting sort of items into rows by key, on `threads` threads: `visit(t, put)` calls
+/// `put(key, value)` for thread t's items (keys in [0, keys)), and is called twice per thread
+/// with the same items in the same order (once to count, once to place). Row k of `values` is
+/// [row_start[k], row_start[k + 1]); inside a row, thread 0's items come first, each thread's
+/// in its visiting order. With items split into thread blocks in index order, that is index
+/// order, for any thread count.
+template <class Offset, class Value, class Visit>
+void bucket_by_key(long keys, int threads, Visit&& visit, std::vector<Offset>& row_start,
+                   std::vector<Value>& values) {
+  const auto rows = static_cast<std::size_t>(keys) + 1;
+  std::vector<Offset> slot(static_cast<std::size_t>(threads) * rows, 0);  // [thread][key + 1]
+  row_start.assign(rows, 0);
+#pragma omp parallel num_threads(threads) if(threads > 1)
+  {
+    // The runtime may give fewer threads than asked: a thread then takes several parts t.
+    const int team = omp_get_num_threads(), me = omp_get_thread_num();
+    for (int t = me; t < threads; t += team) {
+      Offset* mine = slot.data() + static_cast<std::size_t>(t) * rows;
+      visit(t, [&](long key, const Value&) { ++mine[key + 1]; });
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      // slot[t][key + 1], from a count, becomes thread t's first place in the key's row.
+      for (long k = 0; k < keys; ++k) {
+        Offset at = row_start[k];
+        for (int u = 0; u < threads; ++u) {
+          Offset& c = slot[static_cast<std::size_t>(u) * rows + k + 1];
+          const Offset here = c;
+          c = at;
+          at += here;
+        }
+        row_start[k + 1] = at;
+      }
+      values.resize(static_cast<std::size_t>(row_start[keys]));
+    }
+    for (int t = me; t < threads; t += team) {
+      Offset* mine = slot.data() + static_cast<std::size_t>(t) * rows;
+      visit(t, [&](long key, const Value& v) { values[mine[key + 1]++] = v; });
+    }
+  }
+}
+
+/// The t-th of `threads` contiguous blocks of [0, n): [first, last).
+inline std::pair<long, long> thread_block(long n, int threads, int t) {
+  return {n * t / threads, n * (t + 1) / threads};
 }
 
 }  // namespace stemsim

@@ -142,7 +142,7 @@ void Broadphase::rebuild(const Model& model, const State& state,
     refit(tree.segments.m_root);
   }
 
-  segment_pairs_ = overlapping_segment_pairs(tree.segments, seg);
+  overlapping_segment_pairs(tree.segments, seg, segment_pairs_);
 
   // Machine links against the segment tree; no link-link pairs.
   link_pose_at_rebuild_ = link_poses;

@@ -115,22 +115,30 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   first_link_contact_ = 0;
   if (matrix_) {
     // Stem pairs: the laws of both sides (a pair whose matrix entry has no law is dropped).
+    // One contact per pair, written in place (the list keeps its memory between rebuilds);
+    // the rare pairs without a law are squeezed out afterwards, keeping the order.
     const auto& pairs = broadphase_->segment_pairs();
-    append_in_index_order<CandidateContact>(
-        static_cast<long>(pairs.size()), [&](long k, std::vector<CandidateContact>& out) {
-          const SegmentPair& p = pairs[k];
-          const int sa = seg.stem[p.a], sb = seg.stem[p.b];
-          const int ma = model.stems[sa].material, mb = model.stems[sb].material;
-          CandidateContact c;
-          c.a = p.a;
-          c.b = p.b;
-          c.laws.a = &matrix_->law(sa, mb);
-          c.laws.b = &matrix_->law(sb, ma);
-          c.laws.partner_of_a = mb;
-          c.laws.partner_of_b = ma;
-          if (c.laws.a->law && c.laws.b->law) out.push_back(c);
-        },
-        contacts_);
+    const auto pair_count = static_cast<long>(pairs.size());
+    contacts_.resize(pairs.size());
+    long without_law = 0;
+#pragma omp parallel for schedule(static) reduction(+ : without_law) if(pair_count >= kParallelMinItems)
+    for (long k = 0; k < pair_count; ++k) {
+      const SegmentPair& p = pairs[k];
+      const int sa = seg.stem[p.a], sb = seg.stem[p.b];
+      const int ma = model.stems[sa].material, mb = model.stems[sb].material;
+      CandidateContact& c = contacts_[k];
+      c = CandidateContact{};
+      c.a = p.a;
+      c.b = p.b;
+      c.laws.a = &matrix_->law(sa, mb);
+      c.laws.b = &matrix_->law(sb, ma);
+      c.laws.partner_of_a = mb;
+      c.laws.partner_of_b = ma;
+      if (!c.laws.a->law || !c.laws.b->law) ++without_law;
+    }
+    if (without_law > 0) {
+      std::erase_if(contacts_, [](const CandidateContact& c) { return !c.laws.a->law || !c.laws.b->law; });
+    }
     // Link pairs with their candidate triangles near the segment, grown by the skin: until the
     // next rebuild the segment and the link each move less than half the skin, so the list
     // stays complete. Each thread keeps the triangles of its contacts in its own buffer.
@@ -167,20 +175,21 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
         },
         contacts_, kParallelMinItems / 8);
   }
-  // Per-segment rows of the contacts touching it, in contact order (deterministic gather).
-  const std::size_t n = seg.size();
-  seg_offsets_.assign(n + 1, 0);
-  for (const CandidateContact& c : contacts_) {
-    ++seg_offsets_[c.a + 1];
-    if (c.b >= 0) ++seg_offsets_[c.b + 1];
-  }
-  for (std::size_t s = 0; s < n; ++s) seg_offsets_[s + 1] += seg_offsets_[s];
-  seg_entries_.assign(seg_offsets_[n], 0);
-  std::vector<int> fill(seg_offsets_.begin(), seg_offsets_.end() - 1);
-  for (std::size_t k = 0; k < contacts_.size(); ++k) {
-    seg_entries_[fill[contacts_[k].a]++] = static_cast<int>(2 * k);
-    if (contacts_[k].b >= 0) seg_entries_[fill[contacts_[k].b]++] = static_cast<int>(2 * k + 1);
-  }
+  // Per-segment rows of the contacts touching it (2 * contact + side), in contact order: each
+  // thread places a contiguous block of contacts (deterministic gather).
+  const auto count = static_cast<long>(contacts_.size());
+  const int threads = count >= kParallelMinItems ? omp_get_max_threads() : 1;
+  bucket_by_key(
+      static_cast<long>(seg.size()), threads,
+      [&](int t, auto&& put) {
+        const auto [first, last] = thread_block(count, threads, t);
+        for (long k = first; k < last; ++k) {
+          const CandidateContact& c = contacts_[k];
+          put(c.a, static_cast<int>(2 * k));
+          if (c.b >= 0) put(c.b, static_cast<int>(2 * k + 1));
+        }
+      },
+      seg_offsets_, seg_entries_);
   active_.resize(contacts_.size());
   forces_.resize(contacts_.size());
 }

@@ -87,44 +87,44 @@ void subtrees(const btDbvtNode* node, int depth, std::vector<const btDbvtNode*>&
 
 }  // namespace
 
-std::vector<SegmentPair> overlapping_segment_pairs(btDbvt& tree, const SegmentParams& seg) {
+void overlapping_segment_pairs(btDbvt& tree, const SegmentParams& seg,
+                               std::vector<SegmentPair>& pairs) {
   const auto n = static_cast<long>(seg.size());
   std::vector<NodePair> tasks;
   if (tree.m_root != nullptr) self_tasks(tree.m_root, n >= kParallelMinItems ? kTaskDepth : 0, tasks);
   const auto task_count = static_cast<long>(tasks.size());
   const int threads = n >= kParallelMinItems ? omp_get_max_threads() : 1;
-  std::vector<std::vector<SegmentPair>> found(static_cast<std::size_t>(threads));
+  static const std::vector<SegmentPair> kNone;  // for threads the runtime did not start
+  std::vector<const std::vector<SegmentPair>*> found(static_cast<std::size_t>(threads), &kNone);
 #pragma omp parallel num_threads(threads) if(threads > 1)
   {
-    // A vector of this thread's own (pushing into found[t] directly would write the vector
-    // headers, adjacent in `found`, from both threads: false sharing, measured slower than
-    // one thread).
-    std::vector<SegmentPair> mine;
+    // A vector of this thread's own, kept from call to call (no fresh memory per rebuild;
+    // pushing into one shared array of vectors would write their headers, adjacent, from
+    // both threads: false sharing, measured slower than one thread).
+    thread_local std::vector<SegmentPair> mine;
+    mine.clear();
     PairCollector collect;
     collect.segments = &seg;
     collect.out = &mine;
 #pragma omp for schedule(dynamic, 1)
     for (long t = 0; t < task_count; ++t)
       tree.collideTT(tasks[t].first, tasks[t].second, collect);
-    found[static_cast<std::size_t>(omp_get_thread_num())] = std::move(mine);
+    found[static_cast<std::size_t>(omp_get_thread_num())] = &mine;
   }
-  // Counting sort by a, then each a's few partners by b.
-  std::vector<long> start(static_cast<std::size_t>(n) + 1, 0);
-  for (const auto& list : found)
-    for (const SegmentPair& p : list) ++start[p.a + 1];
-  for (long i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<SegmentPair> pairs(static_cast<std::size_t>(start[n]));
-  {
-    std::vector<long> fill(start.begin(), start.end() - 1);
-    for (const auto& list : found)
-      for (const SegmentPair& p : list) pairs[fill[p.a]++] = p;
-  }
+  // Counting sort by a, then each a's few partners sorted by b (the pairs are unique, so the
+  // result does not depend on which thread found which).
+  std::vector<long> start;
+  bucket_by_key(
+      n, threads,
+      [&](int t, auto&& put) {
+        for (const SegmentPair& p : *found[static_cast<std::size_t>(t)]) put(p.a, p);
+      },
+      start, pairs);
 #pragma omp parallel for schedule(static) num_threads(threads) if(threads > 1)
   for (long a = 0; a < n; ++a) {
     std::sort(pairs.begin() + start[a], pairs.begin() + start[a + 1],
               [](const SegmentPair& x, const SegmentPair& y) { return x.b < y.b; });
   }
-  return pairs;
 }
 
 std::vector<SegmentLinkPair> overlapping_link_pairs(const btDbvt& tree, const std::vector<LinkBox>& links,

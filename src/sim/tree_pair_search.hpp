@@ -16,7 +16,9 @@ namespace stemsim {
 /// Bullet's simultaneous descent of the tree against itself (btDbvt::collideTT, each leaf pair
 /// once), cut into tasks (the pairs within a subtree, or between two), then a counting sort by
 /// a. collideTT keeps its stack on the call's own frame: concurrent calls only read the tree.
-std::vector<SegmentPair> overlapping_segment_pairs(btDbvt& tree, const SegmentParams& segments);
+/// Writes into `pairs` (replacing its contents, keeping its memory).
+void overlapping_segment_pairs(btDbvt& tree, const SegmentParams& segments,
+                               std::vector<SegmentPair>& pairs);
 
 /// A machine link's box in the world frame.
 struct LinkBox {
