@@ -12,6 +12,14 @@ namespace stemsim {
 /// than a small stem's whole step.
 inline constexpr long kParallelMinItems = 2048;
 
+/// One thread's own buffer, alone on its cache lines: the headers of neighbouring vectors in
+/// one array share a line, and two threads growing them (push_back writes the end pointer)
+/// would pass that line back and forth on every write (false sharing).
+template <class T>
+struct alignas(64) ThreadBuffer {
+  T items;
+};
+
 /// Runs `emit(i, out)` for i in [0, n), each call appending its items to `out`, and appends
 /// all items to `all` in the order of i: every thread fills one contiguous block of i (a
 /// static schedule without chunk size gives thread t the t-th block), the blocks are joined in
@@ -25,12 +33,12 @@ void append_in_index_order(long n, Emit&& emit, std::vector<Item>& all,
     for (long i = 0; i < n; ++i) emit(i, all);
     return;
   }
-  std::vector<std::vector<Item>> blocks(static_cast<std::size_t>(threads));
+  std::vector<ThreadBuffer<std::vector<Item>>> blocks(static_cast<std::size_t>(threads));
   std::vector<long> first_index(static_cast<std::size_t>(threads), n);
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
-    std::vector<Item>& out = blocks[static_cast<std::size_t>(t)];
+    std::vector<Item>& out = blocks[static_cast<std::size_t>(t)].items;
     bool first = true;
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
@@ -47,9 +55,9 @@ void append_in_index_order(long n, Emit&& emit, std::vector<Item>& all,
   for (int t = 0; t < threads; ++t) order[static_cast<std::size_t>(t)] = t;
   std::sort(order.begin(), order.end(), [&](int x, int y) { return first_index[x] < first_index[y]; });
   std::size_t total = all.size();
-  for (const auto& b : blocks) total += b.size();
+  for (const auto& b : blocks) total += b.items.size();
   if (all.capacity() < total) all.reserve(total + total / 8);  // room for the next rebuild
-  for (int t : order) all.insert(all.end(), blocks[t].begin(), blocks[t].end());
+  for (int t : order) all.insert(all.end(), blocks[t].items.begin(), blocks[t].items.end());
 }
 
 /// Counting sort of items into rows by key, on `threads` threads: `visit(t, put)` calls

@@ -54,7 +54,7 @@ class DemContactStage final : public ContactStage {
 
   std::vector<CandidateContact> contacts_;
   // Candidate triangles of the link contacts, per rebuilding thread, valid until the next rebuild.
-  std::vector<std::vector<int>> triangles_by_thread_;
+  std::vector<ThreadBuffer<std::vector<int>>> triangles_by_thread_;
   std::vector<SegmentAxis> axes_;  // per segment, this step
   // This step's result per contact: a flag, and the forces only where it is set (80 % of the
   // candidates do not touch; the gather reads the flags, not 100-byte results).
@@ -70,7 +70,7 @@ class DemContactStage final : public ContactStage {
   static constexpr long kPrefetchAhead = 8;  // contacts
   std::vector<ContactPower> block_power_;
   std::size_t first_link_contact_ = 0;  // contacts_[first_link_contact_, end) are link contacts
-  std::vector<std::vector<HistoryCandidate>> history_by_thread_;  // this step's candidates
+  std::vector<ThreadBuffer<std::vector<HistoryCandidate>>> history_by_thread_;  // this step's candidates
   std::vector<int> seg_offsets_, seg_entries_;  // per segment: 2 * contact + side
   double absorbed_elastic_work_ = 0.0;  // J, work absorbed by elastic normal forces
   double stored_elastic_energy_ = 0.0;  // J, now
@@ -145,7 +145,7 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
     const auto& link_pairs = broadphase_->link_pairs();
     triangles_by_thread_.resize(
         std::max<std::size_t>(triangles_by_thread_.size(), omp_get_max_threads()));
-    for (auto& t : triangles_by_thread_) t.clear();
+    for (auto& t : triangles_by_thread_) t.items.clear();
     first_link_contact_ = contacts_.size();
     append_in_index_order<CandidateContact>(
         static_cast<long>(link_pairs.size()),
@@ -167,7 +167,7 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
           link_bvh_[p.link]->candidates(e0.cwiseMin(e1) - r, e0.cwiseMax(e1) + r, found);
           if (found.empty()) return;
           c.triangle_buffer = omp_get_thread_num();
-          std::vector<int>& buffer = triangles_by_thread_[c.triangle_buffer];
+          std::vector<int>& buffer = triangles_by_thread_[c.triangle_buffer].items;
           c.triangles_begin = static_cast<int>(buffer.size());
           buffer.insert(buffer.end(), found.begin(), found.end());
           c.triangles_end = static_cast<int>(buffer.size());
@@ -209,12 +209,12 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
     block_power_.assign(static_cast<std::size_t>(blocks), ContactPower{});
     const int threads = count >= 256 ? omp_get_max_threads() : 1;
     history_by_thread_.resize(std::max<std::size_t>(history_by_thread_.size(), threads));
-    for (auto& h : history_by_thread_) h.clear();
+    for (auto& h : history_by_thread_) h.items.clear();
 #pragma omp parallel num_threads(threads) if(threads > 1)
     {
       AxisQuadrature q;
       ContactResult r;
-      std::vector<HistoryCandidate>& history = history_by_thread_[omp_get_thread_num()];
+      std::vector<HistoryCandidate>& history = history_by_thread_[omp_get_thread_num()].items;
 #pragma omp for schedule(dynamic, 1)
       for (long block = 0; block < blocks; ++block) {
         ContactPower sums;
@@ -235,7 +235,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
             partner.mass = model.segments.mass[c.b];
           } else {
             const Eigen::Isometry3d& pose = link_poses_[c.link];
-            const std::vector<int>& buffer = triangles_by_thread_[c.triangle_buffer];
+            const std::vector<int>& buffer = triangles_by_thread_[c.triangle_buffer].items;
             const std::span<const int> triangles(buffer.data() + c.triangles_begin,
                                                  buffer.data() + c.triangles_end);
             mesh_quadrature(model, axes_[c.a], c.a, link_bvh_[c.link]->mesh(), pose, triangles, q);
@@ -306,7 +306,7 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
 
 void DemContactStage::update_history(const Model& model, State& state) {
   (void)model;
-  for (const auto& history : history_by_thread_) apply_history(history, state);
+  for (const auto& history : history_by_thread_) apply_history(history.items, state);
 }
 
 double DemContactStage::residual_deformation(const Model& model, const State& state,
