@@ -56,6 +56,7 @@ struct Broadphase::Tree {
   btDbvt segments;
   std::vector<btDbvtVolume> volumes;  // per segment, grown by skin / 2
   std::vector<btDbvtNode*> leaves;     // per segment
+  std::vector<SegmentPair> pair_scratch;  // working memory of the pair sort
 };
 
 Broadphase::Broadphase(const Model&, std::vector<std::pair<Vec3, Vec3>> link_aabbs_local,
@@ -142,7 +143,7 @@ void Broadphase::rebuild(const Model& model, const State& state,
     refit(tree.segments.m_root);
   }
 
-  overlapping_segment_pairs(tree.segments, seg, segment_pairs_);
+  overlapping_segment_pairs(tree.segments, seg, segment_pairs_, tree.pair_scratch);
 
   // Machine links against the segment tree; no link-link pairs.
   link_pose_at_rebuild_ = link_poses;

@@ -111,15 +111,15 @@ void DemContactStage::update_machine(State& state) {
 
 void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   const auto& seg = model.segments;
-  contacts_.clear();
   first_link_contact_ = 0;
+  if (!matrix_) contacts_.clear();
   if (matrix_) {
     // Stem pairs: the laws of both sides (a pair whose matrix entry has no law is dropped).
     // One contact per pair, written in place (the list keeps its memory between rebuilds);
     // the rare pairs without a law are squeezed out afterwards, keeping the order.
     const auto& pairs = broadphase_->segment_pairs();
     const auto pair_count = static_cast<long>(pairs.size());
-    contacts_.resize(pairs.size());
+    contacts_.resize(pairs.size());  // every entry is written below (no serial clearing)
     long without_law = 0;
 #pragma omp parallel for schedule(static) reduction(+ : without_law) if(pair_count >= kParallelMinItems)
     for (long k = 0; k < pair_count; ++k) {

@@ -88,7 +88,7 @@ void subtrees(const btDbvtNode* node, int depth, std::vector<const btDbvtNode*>&
 }  // namespace
 
 void overlapping_segment_pairs(btDbvt& tree, const SegmentParams& seg,
-                               std::vector<SegmentPair>& pairs) {
+                               std::vector<SegmentPair>& pairs, std::vector<SegmentPair>& scratch) {
   const auto n = static_cast<long>(seg.size());
   std::vector<NodePair> tasks;
   if (tree.m_root != nullptr) self_tasks(tree.m_root, n >= kParallelMinItems ? kTaskDepth : 0, tasks);
@@ -111,20 +111,25 @@ void overlapping_segment_pairs(btDbvt& tree, const SegmentParams& seg,
       tree.collideTT(tasks[t].first, tasks[t].second, collect);
     found[static_cast<std::size_t>(omp_get_thread_num())] = &mine;
   }
-  // Counting sort by a, then each a's few partners sorted by b (the pairs are unique, so the
-  // result does not depend on which thread found which).
+  // Sorted by (a, b) in two stable counting sorts (least significant key first): by b into
+  // `scratch`, then by a, each thread taking a contiguous block of `scratch` so the order by b
+  // stays inside each a. The pairs are unique, so the result does not depend on which thread
+  // found which.
   std::vector<long> start;
   bucket_by_key(
       n, threads,
       [&](int t, auto&& put) {
-        for (const SegmentPair& p : *found[static_cast<std::size_t>(t)]) put(p.a, p);
+        for (const SegmentPair& p : *found[static_cast<std::size_t>(t)]) put(p.b, p);
+      },
+      start, scratch);
+  const auto total = static_cast<long>(scratch.size());
+  bucket_by_key(
+      n, threads,
+      [&](int t, auto&& put) {
+        const auto [first, last] = thread_block(total, threads, t);
+        for (long k = first; k < last; ++k) put(scratch[k].a, scratch[k]);
       },
       start, pairs);
-#pragma omp parallel for schedule(static) num_threads(threads) if(threads > 1)
-  for (long a = 0; a < n; ++a) {
-    std::sort(pairs.begin() + start[a], pairs.begin() + start[a + 1],
-              [](const SegmentPair& x, const SegmentPair& y) { return x.b < y.b; });
-  }
 }
 
 std::vector<SegmentLinkPair> overlapping_link_pairs(const btDbvt& tree, const std::vector<LinkBox>& links,

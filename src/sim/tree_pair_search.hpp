@@ -14,11 +14,12 @@ namespace stemsim {
 
 /// All overlapping pairs of leaves, sorted by (a, b), neighbouring segments of a stem dropped:
 /// Bullet's simultaneous descent of the tree against itself (btDbvt::collideTT, each leaf pair
-/// once), cut into tasks (the pairs within a subtree, or between two), then a counting sort by
-/// a. collideTT keeps its stack on the call's own frame: concurrent calls only read the tree.
-/// Writes into `pairs` (replacing its contents, keeping its memory).
+/// once), cut into tasks (the pairs within a subtree, or between two), then counting sorts by
+/// b and by a. collideTT keeps its stack on the call's own frame: concurrent calls only read the tree.
+/// Writes into `pairs` (replacing its contents, keeping its memory); `scratch` is working
+/// memory kept by the caller between calls.
 void overlapping_segment_pairs(btDbvt& tree, const SegmentParams& segments,
-                               std::vector<SegmentPair>& pairs);
+                               std::vector<SegmentPair>& pairs, std::vector<SegmentPair>& scratch);
 
 /// A machine link's box in the world frame.
 struct LinkBox {
