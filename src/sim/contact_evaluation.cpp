@@ -199,24 +199,30 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
   const Vec3 v_a = state.velocity[a], w_a = state.angular_velocity[a];
   auto velocity_a = [&](const Vec3& p) -> Vec3 { return v_a + w_a.cross(p - centre_a); };
 
-  // Elastic point forces, their centroid, and the work rate they absorb.
+  // Elastic point forces f_i (on a; -f_i on the partner), their moments and centroid.
+  Vec3 force = Vec3::Zero(), moment_a = Vec3::Zero(), moment_b = Vec3::Zero();
   Vec3 centroid_a = Vec3::Zero(), centroid_b = Vec3::Zero(), normal = Vec3::Zero();
   double centroid_weight = 0.0;
   for (int i = 0; i < q.count; ++i) {
     const AxisPoint& p = q.points[i];
     const Vec3 f = point_force[i] * p.normal;  // N on a
-    out.force_a += f;
-    out.torque_a += (p.point_a - centre_a).cross(f);
-    out.force_b -= f;
-    out.torque_b += (p.point_b - partner.reference).cross(-f);
-    const double approach = -(velocity_a(p.point_a) - partner.point_velocity(p.point_b)).dot(p.normal);
-    out.elastic_power += point_force[i] * approach;
+    force += f;
+    moment_a += (p.point_a - centre_a).cross(f);
+    moment_b += (p.point_b - partner.reference).cross(f);
     const double wgt = sums.force > 0.0 ? point_force[i] : p.weight;
     centroid_a += wgt * p.point_a;
     centroid_b += wgt * p.point_b;
     normal += wgt * p.normal;
     centroid_weight += wgt;
   }
+  out.force_a = force;
+  out.torque_a = moment_a;
+  out.force_b = -force;
+  out.torque_b = -moment_b;
+  // Work rate the elastic forces absorb: sum_i -f_i . (v_a(p_a,i) - v_b(p_b,i)) with
+  // v(p) = v + w x r, and (w x r) . f = w . (r x f): -(v_a - v_b) . F - w_a . M_a + w_b . M_b.
+  out.elastic_power = -(v_a - partner.velocity).dot(force) - w_a.dot(moment_a) +
+                      partner.angular_velocity.dot(moment_b);
   out.elastic_energy = sums.energy;
   if (centroid_weight <= 0.0 || normal.norm() <= 1e-300) return;
   centroid_a /= centroid_weight;
