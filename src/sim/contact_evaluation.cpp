@@ -171,7 +171,7 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
   out = ContactResult{};
   if (q.count == 0 || laws.a == nullptr || !laws.a->law) return;
   HistorySink sink{history, history.size()};
-  std::array<double, AxisQuadrature::kMaxPoints> point_force{};  // N per point
+  std::array<double, AxisQuadrature::kMaxPoints> point_force;  // N per point, [0, q.count) set by the law
 
   NormalSums sums;
   if (laws.a->is_line_law) {
