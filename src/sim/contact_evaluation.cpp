@@ -154,7 +154,13 @@ NormalSums point_law_force(const PointLaw& law, const AxisQuadrature& q,
 }  // namespace
 
 void apply_history(const std::vector<HistoryCandidate>& history, State& state) {
+  apply_history(history, state, 0, static_cast<int>(state.d_max.size()));
+}
+
+void apply_history(const std::vector<HistoryCandidate>& history, State& state, int first_station,
+                   int last_station) {
   for (const HistoryCandidate& h : history) {
+    if (h.station < first_station || h.station >= last_station) continue;
     double& d_max = state.d_max[h.station];
     std::int16_t& partner = state.d_max_partner[h.station];
     if (h.deformation > d_max || (h.deformation == d_max && h.deformation > 0.0 && h.partner < partner)) {

@@ -59,5 +59,9 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
 /// The result does not depend on the order of the candidates (largest deformation wins, ties
 /// go to the smaller partner index), so per-thread buffers can be applied in any order.
 void apply_history(const std::vector<HistoryCandidate>& history, State& state);
+/// The same for the stations in [first_station, last_station) only (threads taking disjoint
+/// ranges of stations give the result of one call over all).
+void apply_history(const std::vector<HistoryCandidate>& history, State& state, int first_station,
+                   int last_station);
 
 }  // namespace stemsim

@@ -306,7 +306,17 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
 
 void DemContactStage::update_history(const Model& model, State& state) {
   (void)model;
-  for (const auto& history : history_by_thread_) apply_history(history.items, state);
+  // Each thread raises the stations of its own range, reading every thread's candidates.
+  std::size_t candidates = 0;
+  for (const auto& history : history_by_thread_) candidates += history.items.size();
+  const auto stations = static_cast<long>(state.d_max.size());
+  const int threads = candidates >= static_cast<std::size_t>(kParallelMinItems) ? omp_get_max_threads() : 1;
+#pragma omp parallel num_threads(threads) if(threads > 1)
+  {
+    const auto [first, last] = thread_block(stations, omp_get_num_threads(), omp_get_thread_num());
+    for (const auto& history : history_by_thread_)
+      apply_history(history.items, state, static_cast<int>(first), static_cast<int>(last));
+  }
 }
 
 double DemContactStage::residual_deformation(const Model& model, const State& state,

@@ -116,7 +116,9 @@ void apply_joint_forces(const Model& model, State& state, std::vector<JointResul
 
 void update_joint_buckling(const Model& model, const std::vector<JointResult>& results,
                            State& state) {
-  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+  const auto n = static_cast<long>(model.joints.size());
+#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
+  for (long j = 0; j < n; ++j) {
     const auto& joint = model.joints[j];
     if (joint.critical_moment > 0.0 && !state.joint_buckled[j] &&
         results[j].bending_moment > joint.critical_moment) {
