@@ -6,11 +6,13 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "bench_scene.hpp"
 #include "broadphase_probe.hpp"
@@ -25,6 +27,9 @@ using namespace stemsim;
 using namespace stemsim::bench;
 
 namespace {
+
+/// Rounds of the paired own / Bullet narrowphase timing (odd: the median is one round's).
+constexpr int kRatioRounds = 3;
 
 struct Options {
   int stems = 0;      // 0 = as in bench-box.yaml (2000)
@@ -203,6 +208,28 @@ int main(int argc, char** argv) {
       plastic.all_ns_per_pair(), bullet_all, bullet_all / plastic.all_ns_per_pair());
   fmt::print("  all pairs, geometry only: ours {:.1f} ns/pair: bullet / ours = {:.2f}\n",
              plastic.all_geometry_ns_per_pair(), bullet_all / plastic.all_geometry_ns_per_pair());
+  // The machine's speed drifts between the two measurements above (seconds apart): repeat
+  // both, one after the other, a few rounds, and report every round's ratio and the median.
+  {
+    std::vector<double> ratios;
+    for (int round = 0; round < kRatioRounds; ++round) {
+      const OwnNarrowphaseTiming own =
+          time_own_narrowphase(*model, pressed_end, *model->contacts, pairs, opt.repeats);
+      const BulletNarrowphaseTiming theirs =
+          time_bullet_narrowphase(*model, pressed_end, pairs, opt.repeats);
+      const double theirs_all = (theirs.stem.dispatch_s + theirs.mesh.dispatch_s) * 1e9 /
+                                std::max<long>(1, theirs.stem.pairs + theirs.mesh.pairs);
+      ratios.push_back(theirs_all / own.all_geometry_ns_per_pair());
+    }
+    std::string listed;
+    for (const double r : ratios) listed += fmt::format("{}{:.2f}", listed.empty() ? "" : ", ", r);
+    std::vector<double> sorted = ratios;
+    std::sort(sorted.begin(), sorted.end());
+    fmt::print(
+        "  all pairs, geometry only, {} rounds of ours then Bullet's: bullet / ours = {} "
+        "(median {:.2f}; goal >= 5)\n",
+        kRatioRounds, listed, sorted[sorted.size() / 2]);
+  }
   const double in_sim =
       two.stage_seconds[static_cast<int>(Stage::Narrowphase)] * 1e9 /
       (double(two.steps) * double(pairs.stem_pairs.size() + pairs.link_pairs.size()));
