@@ -220,10 +220,13 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
         ContactPower sums;
         for (long k = block * kPowerBlock; k < std::min(count, (block + 1) * kPowerBlock); ++k) {
           const CandidateContact& c = contacts_[k];
-          // The partner's axis is a random access (contacts are in the order of a): ask for
-          // it a few contacts ahead.
-          if (k + kPrefetchAhead < count && contacts_[k + kPrefetchAhead].b >= 0)
-            __builtin_prefetch(&axes_[contacts_[k + kPrefetchAhead].b]);
+          // The partner's axis and station history are random accesses (contacts are in the
+          // order of a): ask for them a few contacts ahead.
+          if (k + kPrefetchAhead < count && contacts_[k + kPrefetchAhead].b >= 0) {
+            const int ahead = contacts_[k + kPrefetchAhead].b;
+            __builtin_prefetch(&axes_[ahead]);
+            __builtin_prefetch(&state.d_max[static_cast<std::size_t>(ahead) * model.stations_per_segment]);
+          }
           active_[k] = 0;
           PartnerMotion partner;
           if (c.b >= 0) {
