@@ -204,31 +204,39 @@ int main(int argc, char** argv) {
                             std::max<long>(1, bullet.stem.pairs + bullet.mesh.pairs);
   fmt::print(
       "  all pairs: ours (geometry + law) {:.1f} ns/pair, bullet {:.1f} ns/pair: "
-      "bullet / ours = {:.2f} (goal >= 5)\n",
+      "bullet / ours = {:.2f} (ours also computes the forces)\n",
       plastic.all_ns_per_pair(), bullet_all, bullet_all / plastic.all_ns_per_pair());
-  fmt::print("  all pairs, geometry only: ours {:.1f} ns/pair: bullet / ours = {:.2f}\n",
+  fmt::print("  all pairs, geometry only: ours {:.1f} ns/pair: bullet / ours = {:.2f} (goal >= 5)\n",
              plastic.all_geometry_ns_per_pair(), bullet_all / plastic.all_geometry_ns_per_pair());
   // The machine's speed drifts between the two measurements above (seconds apart): repeat
   // both, one after the other, a few rounds, and report every round's ratio and the median.
+  // The same for the plastic / linear ratio.
   {
-    std::vector<double> ratios;
+    std::vector<double> bullet_ratios, stem_law_ratios, mesh_law_ratios;
     for (int round = 0; round < kRatioRounds; ++round) {
       const OwnNarrowphaseTiming own =
           time_own_narrowphase(*model, pressed_end, *model->contacts, pairs, opt.repeats);
+      const OwnNarrowphaseTiming own_linear =
+          time_own_narrowphase(*model, pressed_end, *linear_laws, pairs, opt.repeats);
       const BulletNarrowphaseTiming theirs =
           time_bullet_narrowphase(*model, pressed_end, pairs, opt.repeats);
       const double theirs_all = (theirs.stem.dispatch_s + theirs.mesh.dispatch_s) * 1e9 /
                                 std::max<long>(1, theirs.stem.pairs + theirs.mesh.pairs);
-      ratios.push_back(theirs_all / own.all_geometry_ns_per_pair());
+      bullet_ratios.push_back(theirs_all / own.all_geometry_ns_per_pair());
+      stem_law_ratios.push_back(law_ratio(own.stem, own_linear.stem));
+      mesh_law_ratios.push_back(law_ratio(own.mesh, own_linear.mesh));
     }
-    std::string listed;
-    for (const double r : ratios) listed += fmt::format("{}{:.2f}", listed.empty() ? "" : ", ", r);
-    std::vector<double> sorted = ratios;
-    std::sort(sorted.begin(), sorted.end());
-    fmt::print(
-        "  all pairs, geometry only, {} rounds of ours then Bullet's: bullet / ours = {} "
-        "(median {:.2f}; goal >= 5)\n",
-        kRatioRounds, listed, sorted[sorted.size() / 2]);
+    auto rounds = [](std::vector<double> r) {
+      std::string listed;
+      for (const double x : r) listed += fmt::format("{}{:.2f}", listed.empty() ? "" : ", ", x);
+      std::sort(r.begin(), r.end());
+      return fmt::format("{} (median {:.2f})", listed, r[r.size() / 2]);
+    };
+    fmt::print("  {} rounds of ours (plastic, linear) then Bullet's, each a best of {}:\n",
+               kRatioRounds, opt.repeats);
+    fmt::print("    all pairs, geometry only: bullet / ours = {}; goal >= 5\n", rounds(bullet_ratios));
+    fmt::print("    plastic / linear per active contact: stem pairs {}, mesh pairs {}; goal <= 1.5\n",
+               rounds(stem_law_ratios), rounds(mesh_law_ratios));
   }
   const double in_sim =
       two.stage_seconds[static_cast<int>(Stage::Narrowphase)] * 1e9 /
