@@ -201,6 +201,22 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
         *laws.a->law);
   }
 
+  if (sums.force == 0.0 && sums.stiffness == 0.0) {
+    // No elastic force and no stiffness at any point (two crushed stems overlapping inside
+    // their residual gaps, mostly): then the damping c = 2 zeta sqrt(k_t m) is zero, the
+    // normal force is zero and so is the friction. The contact stays active (it overlaps),
+    // with zero forces, as the full evaluation below would give.
+    double weight = 0.0;
+    Vec3 normal = Vec3::Zero();
+    for (int i = 0; i < q.count; ++i) {
+      weight += q.points[i].weight;
+      normal += q.points[i].weight * q.points[i].normal;
+    }
+    out.elastic_energy = sums.energy;
+    out.active = weight > 0.0 && normal.norm() > 1e-300;
+    return;
+  }
+
   const Vec3 centre_a = state.position[a];
   const Vec3 v_a = state.velocity[a], w_a = state.angular_velocity[a];
   auto velocity_a = [&](const Vec3& p) -> Vec3 { return v_a + w_a.cross(p - centre_a); };
