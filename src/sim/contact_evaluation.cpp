@@ -102,9 +102,14 @@ NormalSums line_law_forces(const State& state, const PlasticLaw& law_a, const Pl
       double d_a = 0.0;
       if (split_in_zero_interval(side_a.zero_limit, side_b.zero_limit, p.overlap, d_a)) {
         // Both stems unloaded below where their forces start (crushed stems, mostly): no
-        // force; the history still sees the parts (a table may start with zeros past d_max).
-        history_a.add(p.station_a, d_a);
-        history_b.add(p.station_b, p.overlap - d_a);
+        // force; the history still sees the parts where they could change it (a table may
+        // start with zeros past d_max; a part below d_max and its crack deformation changes
+        // nothing in apply_history).
+        const double d_b = p.overlap - d_a;
+        if (d_a >= side_a.branch.d_max || d_a > history_a.law.crack_deformation)
+          history_a.add(p.station_a, d_a);
+        if (d_b >= side_b.branch.d_max || d_b > history_b.law.crack_deformation)
+          history_b.add(p.station_b, d_b);
         point_force[i] = 0.0;
         continue;
       }
