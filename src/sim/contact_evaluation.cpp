@@ -219,6 +219,7 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
     }
     out.elastic_energy = sums.energy;
     out.active = weight > 0.0 && normal.norm() > 1e-300;
+    out.force_free = out.active;
     return;
   }
 

@@ -33,6 +33,7 @@ struct HistoryCandidate {
 
 struct ContactResult {
   bool active = false;
+  bool force_free = false;  // active, but every force and torque below is zero
   Vec3 force_a = Vec3::Zero(), torque_a = Vec3::Zero();  // on a, about its centre
   Vec3 force_b = Vec3::Zero(), torque_b = Vec3::Zero();  // on the partner, about its reference
   double elastic_energy = 0.0;   // J stored

@@ -56,8 +56,10 @@ class DemContactStage final : public ContactStage {
   // Candidate triangles of the link contacts, per rebuilding thread, valid until the next rebuild.
   std::vector<ThreadBuffer<std::vector<int>>> triangles_by_thread_;
   std::vector<SegmentAxis> axes_;  // per segment, this step
-  // This step's result per contact: a flag, and the forces only where it is set (80 % of the
-  // candidates do not touch; the gather reads the flags, not 100-byte results).
+  // This step's result per contact: a flag (0 no contact, 1 forces in forces_, 2 touching
+  // without force), and the forces only where they exist (80 % of the candidates do not
+  // touch, most crushed stem pairs touch inside their residual gaps; the gather reads the
+  // flags, not 100-byte results).
   struct ContactForces {
     Vec3 force_a, torque_a, force_b, torque_b;  // N, N m (ContactResult)
   };
@@ -250,8 +252,9 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
           evaluate_contact(model, state, c.a, partner, c.laws, q, step, r, history);
           sums.elastic_energy += r.elastic_energy;
           if (!r.active) continue;
-          active_[k] = 1;
-          forces_[k] = {r.force_a, r.torque_a, r.force_b, r.torque_b};
+          // 1: forces in forces_[k]; 2: active without force (nothing to gather).
+          active_[k] = r.force_free ? 2 : 1;
+          if (!r.force_free) forces_[k] = {r.force_a, r.torque_a, r.force_b, r.torque_b};
           ++sums.contact_count;
           sums.elastic_absorbed += r.elastic_power;
           sums.damping += r.damping_power;
@@ -277,7 +280,7 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = seg_offsets_[s]; e < seg_offsets_[s + 1]; ++e) {
       const int k = seg_entries_[e] / 2;
-      if (!active_[k]) continue;
+      if (active_[k] != 1) continue;
       const ContactForces& r = forces_[k];
       if (seg_entries_[e] % 2 == 0) {
         f += r.force_a;
@@ -301,7 +304,7 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
   for (LinkLoad& l : link_loads_) l = LinkLoad{};
   for (std::size_t k = first_link_contact_; k < contacts_.size(); ++k) {
     const int sensor = link_sensor_[contacts_[k].link];
-    if (!active_[k] || sensor < 0) continue;
+    if (active_[k] != 1 || sensor < 0) continue;
     link_loads_[sensor].force += forces_[k].force_b;
     link_loads_[sensor].torque += forces_[k].torque_b;
   }
