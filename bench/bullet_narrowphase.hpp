@@ -27,6 +27,11 @@ struct BulletKindTiming {
 struct BulletNarrowphaseTiming {
   BulletKindTiming stem;  // capsule-capsule pairs
   BulletKindTiming mesh;  // capsule-triangle-mesh pairs
+  /// ns per pair over both kinds (steady dispatch).
+  double all_ns_per_pair() const {
+    const long pairs = stem.pairs + mesh.pairs;
+    return pairs > 0 ? 1e9 * (stem.dispatch_s + mesh.dispatch_s) / pairs : 0.0;
+  }
 };
 
 /// Removes every pair of a pair cache in one pass (and frees its collision algorithms), so

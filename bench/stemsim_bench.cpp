@@ -200,8 +200,7 @@ int main(int argc, char** argv) {
       "{:.2f} stem pairs, {:.2f} mesh pairs\n",
       bullet.stem.ns_per_pair() / plastic.stem.geometry_ns,
       bullet.mesh.ns_per_pair() / plastic.mesh.geometry_ns);
-  const double bullet_all = (bullet.stem.dispatch_s + bullet.mesh.dispatch_s) * 1e9 /
-                            std::max<long>(1, bullet.stem.pairs + bullet.mesh.pairs);
+  const double bullet_all = bullet.all_ns_per_pair();
   fmt::print(
       "  all pairs: ours (geometry + law) {:.1f} ns/pair, bullet {:.1f} ns/pair: "
       "bullet / ours = {:.2f} (ours also computes the forces)\n",
@@ -220,9 +219,7 @@ int main(int argc, char** argv) {
           time_own_narrowphase(*model, pressed_end, *linear_laws, pairs, opt.repeats);
       const BulletNarrowphaseTiming theirs =
           time_bullet_narrowphase(*model, pressed_end, pairs, opt.repeats);
-      const double theirs_all = (theirs.stem.dispatch_s + theirs.mesh.dispatch_s) * 1e9 /
-                                std::max<long>(1, theirs.stem.pairs + theirs.mesh.pairs);
-      bullet_ratios.push_back(theirs_all / own.all_geometry_ns_per_pair());
+      bullet_ratios.push_back(theirs.all_ns_per_pair() / own.all_geometry_ns_per_pair());
       stem_law_ratios.push_back(law_ratio(own.stem, own_linear.stem));
       mesh_law_ratios.push_back(law_ratio(own.mesh, own_linear.mesh));
     }

@@ -120,7 +120,6 @@ void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& ax
   // Only the stations the contact interval [lo, hi] reaches.
   const int st_first = std::clamp(static_cast<int>(lo / station_length), 0, k - 1);
   const int st_last = std::clamp(static_cast<int>(hi / station_length), 0, k - 1);
-  const double stations_per_length_b = k / B.length;  // 1/m
   for (int st = st_first; st <= st_last; ++st) {
     const double s_lo = std::max(lo, st * station_length);
     const double s_hi = std::min(hi, (st + 1) * station_length);
@@ -142,7 +141,7 @@ void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& ax
       p.point_a = pa;
       p.point_b = pb;
       p.station_a = a * k + st;
-      p.station_b = b * k + std::clamp(static_cast<int>(t * stations_per_length_b), 0, k - 1);
+      p.station_b = station_at(model, b, t / B.length);
     }
   }
 }

@@ -114,8 +114,9 @@ void DemContactStage::update_machine(State& state) {
 void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   const auto& seg = model.segments;
   first_link_contact_ = 0;
-  if (!matrix_) contacts_.clear();
-  if (matrix_) {
+  if (!matrix_) {
+    contacts_.clear();
+  } else {
     // Stem pairs: the laws of both sides (a pair whose matrix entry has no law is dropped).
     // One contact per pair, written in place (the list keeps its memory between rebuilds);
     // the rare pairs without a law are squeezed out afterwards, keeping the order.

@@ -14,40 +14,17 @@
 
 #include "sim/broadphase.hpp"
 #include "sim/model_builder.hpp"
+#include "../sim/wheat_fixture.hpp"
 
 namespace stemsim {
 namespace {
 
-constexpr double kDiameter = 3.5e-3;  // m
 constexpr int kStems = 420;
 constexpr int kSegmentsPerStem = 6;
 
 /// A random bed: kStems short wheat stems placed without overlap, randomly oriented, in a box.
 BuiltScenario random_bed() {
-  Scenario sc;
-  sc.name = "broadphase-bed";
-  sc.file = "broadphase-bed.yaml";
-  MaterialSpec wheat;
-  wheat.name = "wheat";
-  wheat.wall_density = 1500;
-  wheat.youngs_modulus = 5e9;
-  wheat.shear_modulus = 4e8;
-  sc.materials["wheat"] = wheat;
-  StemGroupSpec g;
-  g.material = "wheat";
-  g.count = kStems;
-  g.segments = kSegmentsPerStem;
-  g.length = Distribution::constant(0.03);
-  g.outer_diameter = Distribution::constant(kDiameter);
-  g.wall_thickness = Distribution::constant(0.5e-3);
-  g.placement.type = PlacementSpec::Type::Fill;
-  g.placement.region.lo = Vec3(0, 0, 0);
-  g.placement.region.hi = Vec3(0.1, 0.1, 0.1);
-  g.placement.random_orientation = true;
-  sc.stems.push_back(g);
-  sc.simulation.duration = 0.01;
-  sc.output.vtk = false;
-  return build_scenario(sc);
+  return build_scenario(test::random_fill("broadphase-bed", kStems, kSegmentsPerStem, 0.03, 0.1));
 }
 
 using PairSet = std::set<std::pair<int, int>>;
@@ -124,7 +101,7 @@ class BroadphasePairs : public ::testing::Test {
   void SetUp() override { ASSERT_GE(bed_->model->segments.size(), 2000u); }
   static BuiltScenario* bed_;
   BuiltScenario& built_ = *bed_;
-  const double skin_ = 0.5 * 0.5 * kDiameter;  // m, as the contact stage: half the smallest radius
+  const double skin_ = 0.5 * 0.5 * test::kDiameter;  // m, as the contact stage: half the smallest radius
 };
 BuiltScenario* BroadphasePairs::bed_ = nullptr;
 

@@ -10,6 +10,7 @@
 
 #include "sim/model_builder.hpp"
 #include "sim/stem_placement.hpp"
+#include "wheat_fixture.hpp"
 
 namespace stemsim {
 namespace {
@@ -42,30 +43,7 @@ TEST(MortonOrder, EveryAlignedOctantOfAGridIsOneRunOfTheOrder) {
 }
 
 BuiltScenario fill_of(int stems) {
-  Scenario sc;
-  sc.name = "fill-order";
-  sc.file = "fill-order.yaml";
-  MaterialSpec wheat;
-  wheat.name = "wheat";
-  wheat.wall_density = 1500;
-  wheat.youngs_modulus = 5e9;
-  wheat.shear_modulus = 4e8;
-  sc.materials["wheat"] = wheat;
-  StemGroupSpec g;
-  g.material = "wheat";
-  g.count = stems;
-  g.segments = 4;
-  g.length = Distribution::constant(0.03);
-  g.outer_diameter = Distribution::constant(3.5e-3);
-  g.wall_thickness = Distribution::constant(0.5e-3);
-  g.placement.type = PlacementSpec::Type::Fill;
-  g.placement.region.lo = Vec3(0, 0, 0);
-  g.placement.region.hi = Vec3(0.15, 0.15, 0.15);
-  g.placement.random_orientation = true;
-  sc.stems.push_back(g);
-  sc.simulation.duration = 0.01;
-  sc.output.vtk = false;
-  return build_scenario(sc);
+  return build_scenario(test::random_fill("fill-order", stems, 4, 0.03, 0.15));
 }
 
 TEST(FillOrder, ConsecutiveStemsOfAFillAreNeighboursInSpace) {

@@ -2,6 +2,7 @@
 // Scenarios built in code for the analytic stem tests: a wheat straw (D 3.5 mm, t 0.5 mm,
 // E 5 GPa, physics.md §1) with n segments along x.
 #include <cmath>
+#include <string>
 
 #include "scenario/scenario.hpp"
 #include "sim/tube_section.hpp"
@@ -46,6 +47,30 @@ inline Scenario single_stem(double length, int segments, double duration) {
   sc.stems.push_back(g);
   sc.simulation.duration = duration;
   sc.simulation.auto_time_step = true;
+  sc.output.vtk = false;
+  return sc;
+}
+
+/// `stems` randomly oriented wheat stems of `length` and `segments` placed without overlap
+/// (the `fill` placement) in the cube [0, side]^3 (m).
+inline Scenario random_fill(const char* name, int stems, int segments, double length, double side) {
+  Scenario sc;
+  sc.name = name;
+  sc.file = std::string(name) + ".yaml";
+  sc.materials["wheat"] = wheat_material();
+  StemGroupSpec g;
+  g.material = "wheat";
+  g.count = stems;
+  g.segments = segments;
+  g.length = Distribution::constant(length);
+  g.outer_diameter = Distribution::constant(kDiameter);
+  g.wall_thickness = Distribution::constant(kWall);
+  g.placement.type = PlacementSpec::Type::Fill;
+  g.placement.region.lo = Vec3::Zero();
+  g.placement.region.hi = Vec3::Constant(side);
+  g.placement.random_orientation = true;
+  sc.stems.push_back(g);
+  sc.simulation.duration = 0.01;
   sc.output.vtk = false;
   return sc;
 }
