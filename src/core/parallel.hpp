@@ -103,6 +103,26 @@ void bucket_by_key(long keys, int threads, Visit&& visit, std::vector<Offset>& r
   }
 }
 
+/// The sum of `term(i, sum)` over i in [0, n) (each call adds item i's share to `sum`), taken
+/// in blocks of a fixed size, each summed in index order, and the block sums in block order:
+/// bit-identical for any thread count (an OpenMP reduction adds per-thread partial sums, whose
+/// rounding depends on how many threads there were). `Sum` needs `+=`.
+template <class Sum, class Term>
+Sum sum_in_index_order(long n, Term&& term, long min_parallel = kParallelMinItems) {
+  constexpr long kBlock = 512;
+  const long blocks = (n + kBlock - 1) / kBlock;
+  std::vector<Sum> block_sum(static_cast<std::size_t>(blocks));
+#pragma omp parallel for schedule(static) if(n >= min_parallel)
+  for (long b = 0; b < blocks; ++b) {
+    Sum sum{};
+    for (long i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) term(i, sum);
+    block_sum[static_cast<std::size_t>(b)] = sum;
+  }
+  Sum total{};
+  for (const Sum& sum : block_sum) total += sum;
+  return total;
+}
+
 /// The t-th of `threads` contiguous blocks of [0, n): [first, last).
 inline std::pair<long, long> thread_block(long n, int threads, int t) {
   return {n * t / threads, n * (t + 1) / threads};

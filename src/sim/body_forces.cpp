@@ -4,34 +4,30 @@
 namespace stemsim {
 
 BodyForcePower apply_body_forces(const Model& model, State& state) {
-  BodyForcePower power;
   const auto n = static_cast<long>(model.segments.size());
   const double c = model.global_damping;
-  double external = 0.0, damping = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : external, damping) if(n >= kParallelMinItems)
-  for (long i = 0; i < n; ++i) {
+  // Power sums in index order (the same for any thread count).
+  BodyForcePower power = sum_in_index_order<BodyForcePower>(n, [&](long i, BodyForcePower& sum) {
     const double m = model.segments.mass[i];
     const Vec3 gravity = m * model.gravity;
     state.force[i] += gravity;
-    external += gravity.dot(state.velocity[i]);
+    sum.external += gravity.dot(state.velocity[i]);
     if (c > 0.0) {
       const Vec3 drag = -c * m * state.velocity[i];
       const Vec3 spin_drag = -c * state.angular_momentum[i];  // -c I omega
       state.force[i] += drag;
       state.torque[i] += spin_drag;
-      damping -= drag.dot(state.velocity[i]) + spin_drag.dot(state.angular_velocity[i]);
+      sum.damping -= drag.dot(state.velocity[i]) + spin_drag.dot(state.angular_velocity[i]);
     }
-  }
+  });
   for (const PointLoad& load : model.loads) {
     const Vec3 arm = state.orientation[load.segment] * load.local_point;
     state.force[load.segment] += load.force;
     state.torque[load.segment] += arm.cross(load.force);
     const Vec3 point_velocity =
         state.velocity[load.segment] + state.angular_velocity[load.segment].cross(arm);
-    external += load.force.dot(point_velocity);
+    power.external += load.force.dot(point_velocity);
   }
-  power.external = external;
-  power.damping = damping;
   return power;
 }
 

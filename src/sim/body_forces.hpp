@@ -8,6 +8,11 @@ namespace stemsim {
 struct BodyForcePower {
   double external = 0.0;  // W, gravity and point loads on the stems
   double damping = 0.0;   // W, dissipated by global damping (>= 0)
+  BodyForcePower& operator+=(const BodyForcePower& o) {
+    external += o.external;
+    damping += o.damping;
+    return *this;
+  }
 };
 
 /// Adds m g, the point loads (with r x F) and the global drag -c m v, -c I omega

@@ -32,7 +32,9 @@ class DemContactStage final : public ContactStage {
   ContactPower compute(const Model& model, State& state, StageTimer& timer, double dt) override;
   void update_history(const Model& model, State& state) override;
   double plastic_work(const Model&, const State&) const override {
-    return absorbed_elastic_work_ - stored_elastic_energy_;
+    // Energy balance of the elastic normal forces: W_absorbed + E(0) - E(t) (physics.md §5);
+    // E(0) is that of contacts overlapping at the start (a plate placed pressing the stems).
+    return absorbed_elastic_work_ + initial_elastic_energy_ - stored_elastic_energy_;
   }
   const std::vector<LinkLoad>& link_loads() const override { return link_loads_; }
   const std::vector<Eigen::Isometry3d>& link_poses() const override { return link_poses_; }
@@ -76,6 +78,8 @@ class DemContactStage final : public ContactStage {
   std::vector<int> seg_offsets_, seg_entries_;  // per segment: 2 * contact + side
   double absorbed_elastic_work_ = 0.0;  // J, work absorbed by elastic normal forces
   double stored_elastic_energy_ = 0.0;  // J, now
+  double initial_elastic_energy_ = 0.0;  // J, at the first compute (the initial state)
+  bool computed_ = false;
 };
 
 DemContactStage::DemContactStage(const Model& model) {
@@ -271,6 +275,8 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
   });
   absorbed_elastic_work_ += power.elastic_absorbed * dt;
   stored_elastic_energy_ = power.elastic_energy;
+  if (!computed_) initial_elastic_energy_ = power.elastic_energy;
+  computed_ = true;
   return power;
 }
 
