@@ -47,7 +47,10 @@ bool empty_box(const std::pair<Vec3, Vec3>& box) { return (box.first.array() > b
 double verlet_skin(const Model& model) {
   double r_min = 1e300;
   for (double r : model.segments.radius) r_min = std::min(r_min, r);
-  return model.segments.size() > 0 ? 0.5 * r_min : 1e-3;
+  // Skin R: measured on the bench bed over 272 steps (settle and press, 2 threads, three
+  // paired runs): R / 2 5.5-6.0 s, 3R / 4 5.3-5.6 s, R 4.7-5.3 s, 5R / 4 5.0 s; a larger skin
+  // means fewer rebuilds (half as many from R / 2 to R) but more candidate pairs (+37 %).
+  return model.segments.size() > 0 ? r_min : 1e-3;
 }
 
 /// Bullet's tree over the grown segment boxes (no fattening: gDbvtMargin is not used by a
