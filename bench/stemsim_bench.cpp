@@ -34,7 +34,7 @@ constexpr int kRatioRounds = 3;
 struct Options {
   int stems = 0;      // 0 = as in bench-box.yaml (2000)
   long settle = 240;  // steps before timing (gravity + plate)
-  long steps = 15;    // timed steps per thread count
+  long steps = 40;    // timed steps per thread count (~15 pair-list rebuilds)
   int repeats = 5;    // passes of the frozen-configuration narrowphase timings
 };
 

@@ -32,14 +32,6 @@ constexpr int kBottomUpLeaves = 16;
 /// Pair-list rebuilds per fresh tree build; the others refit the tree (Broadphase::rebuild).
 constexpr long kRefitsPerBuild = 8;
 
-/// Inner boxes recomputed bottom up from the leaves' boxes: each the union of its children.
-void refit(btDbvtNode* node) {
-  if (node->isleaf()) return;
-  refit(node->childs[0]);
-  refit(node->childs[1]);
-  Merge(node->childs[0]->volume, node->childs[1]->volume, node->volume);
-}
-
 bool empty_box(const std::pair<Vec3, Vec3>& box) { return (box.first.array() > box.second.array()).any(); }
 
 }  // namespace
@@ -55,11 +47,60 @@ double verlet_skin(const Model& model) {
 
 /// Bullet's tree over the grown segment boxes (no fattening: gDbvtMargin is not used by a
 /// bare btDbvt, leaves hold exactly the boxes inserted).
+///
+/// Bullet allocates every node on its own; after a few rebuilds the allocator hands them out
+/// scattered over memory, and the pair search (`collideTT`, latency-bound on loading node
+/// boxes) follows pointers across it. So the searched tree is a copy of Bullet's in one array,
+/// the two children of a node side by side and every subtree in one run (`compact`); Bullet's
+/// own nodes are kept for its next `optimizeTopDown` and given back to it before it frees them.
 struct Broadphase::Tree {
   btDbvt segments;
   std::vector<btDbvtVolume> volumes;  // per segment, grown by skin / 2
-  std::vector<btDbvtNode*> leaves;     // per segment
-  std::vector<SegmentPair> pair_scratch;  // working memory of the pair sort
+  std::vector<btDbvtNode*> bullet_leaves;  // per segment: Bullet's leaf
+  std::vector<btDbvtNode*> leaves;         // per segment: its leaf in `nodes`
+  std::vector<btDbvtNode> nodes;           // the compact copy searched; nodes[0] is the root
+  btDbvtNode* bullet_root = nullptr;       // Bullet's root while segments.m_root is the copy
+  std::vector<SegmentPair> pair_scratch;   // working memory of the pair sort
+
+  ~Tree() { give_back(); }
+  /// Bullet's own nodes back in the btDbvt (before Bullet rebuilds or frees them).
+  void give_back() {
+    if (bullet_root != nullptr) segments.m_root = bullet_root;
+    bullet_root = nullptr;
+  }
+  /// Copies Bullet's tree into `nodes` (children side by side, depth first) and searches that.
+  void compact() {
+    nodes.clear();
+    bullet_root = segments.m_root;
+    if (bullet_root == nullptr) return;
+    nodes.reserve(2 * bullet_leaves.size());
+    nodes.push_back(*bullet_root);
+    nodes[0].parent = nullptr;
+    place_children(0);
+    segments.m_root = nodes.data();
+    for (btDbvtNode& n : nodes)
+      if (n.isleaf()) leaves[static_cast<std::size_t>(reinterpret_cast<std::intptr_t>(n.data))] = &n;
+  }
+  /// Inner boxes recomputed from the leaves' boxes, each the union of its children: children
+  /// lie after their parent in `nodes`, so one backward pass sees every child first.
+  void refit() {
+    for (auto n = nodes.rbegin(); n != nodes.rend(); ++n)
+      if (n->isinternal()) Merge(n->childs[0]->volume, n->childs[1]->volume, n->volume);
+  }
+
+ private:
+  void place_children(std::size_t at) {
+    if (nodes[at].isleaf()) return;
+    const std::size_t first = nodes.size();
+    for (int c = 0; c < 2; ++c) {
+      nodes.push_back(*nodes[at].childs[c]);  // reserved: no reallocation
+      nodes.back().parent = &nodes[at];
+    }
+    nodes[at].childs[0] = &nodes[first];
+    nodes[at].childs[1] = &nodes[first + 1];
+    place_children(first);
+    place_children(first + 1);
+  }
 };
 
 Broadphase::Broadphase(const Model&, std::vector<std::pair<Vec3, Vec3>> link_aabbs_local,
@@ -129,21 +170,25 @@ void Broadphase::rebuild(const Model& model, const State& state,
   // boxes = union of their children, bottom up, ~1 ms): segments move less than skin / 2
   // per rebuild, so neighbours stay neighbours and the tree stays nearly as tight. Any valid
   // tree gives the same pairs; only the search time depends on its quality.
-  const bool fresh = tree.leaves.size() != static_cast<std::size_t>(n);
-  if (fresh) {
-    tree.segments.clear();
-    tree.leaves.resize(n);
-    for (long i = 0; i < n; ++i) {
-      tree.leaves[i] = tree.segments.insert(tree.volumes[i],
-                                            reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+  const bool fresh = tree.bullet_leaves.size() != static_cast<std::size_t>(n);
+  if (fresh || rebuilds_ % kRefitsPerBuild == 0) {
+    tree.give_back();
+    if (fresh) {
+      tree.segments.clear();
+      tree.bullet_leaves.resize(n);
+      tree.leaves.resize(n);
+      for (long i = 0; i < n; ++i) {
+        tree.bullet_leaves[i] = tree.segments.insert(
+            tree.volumes[i], reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+      }
+    } else {
+      for (long i = 0; i < n; ++i) tree.bullet_leaves[i]->volume = tree.volumes[i];
     }
+    tree.segments.optimizeTopDown(kBottomUpLeaves);
+    tree.compact();
   } else {
     for (long i = 0; i < n; ++i) tree.leaves[i]->volume = tree.volumes[i];
-  }
-  if (fresh || rebuilds_ % kRefitsPerBuild == 0) {
-    tree.segments.optimizeTopDown(kBottomUpLeaves);
-  } else if (tree.segments.m_root != nullptr) {
-    refit(tree.segments.m_root);
+    tree.refit();
   }
 
   overlapping_segment_pairs(tree.segments, seg, segment_pairs_, tree.pair_scratch);

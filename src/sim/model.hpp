@@ -20,7 +20,7 @@ struct SegmentParams {
   std::vector<double> half_length;   // m
   std::vector<double> radius;        // m, outer
   std::vector<double> wall;          // m
-  std::vector<int> stem;             // owning stem id
+  std::vector<int> stem;             // owning stem id; a stem's segments have consecutive ids
   std::vector<int> index_in_stem;    // 0 .. segments-1
   std::size_t size() const { return mass.size(); }
 };

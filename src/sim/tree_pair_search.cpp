@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdlib>
 
 #include "core/parallel.hpp"
 
@@ -27,9 +26,9 @@ struct PairCollector : btDbvt::ICollide {
     int a = static_cast<int>(reinterpret_cast<std::intptr_t>(x->data));
     int b = static_cast<int>(reinterpret_cast<std::intptr_t>(y->data));
     if (a > b) std::swap(a, b);
-    if (segments->stem[a] == segments->stem[b] &&
-        std::abs(segments->index_in_stem[a] - segments->index_in_stem[b]) <= 1)
-      return;
+    // A stem's segments have consecutive ids (stem_builder), so its neighbours are a, a + 1:
+    // only those pairs read the stem ids.
+    if (b == a + 1 && segments->stem[a] == segments->stem[b]) return;
     out->push_back({a, b});
   }
 };
