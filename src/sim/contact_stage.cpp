@@ -16,13 +16,13 @@ namespace stemsim {
 
 namespace {
 
-/// A candidate contact: segment a with segment b, or segment a with machine link `link`.
-struct CandidateContact {
+/// A candidate contact of segment a with machine link `link` (stem pairs are the broadphase's
+/// SegmentPair list itself: 8 bytes per pair, their laws looked up only when they touch).
+struct LinkContact {
   int a = -1;
-  int b = -1;     // segment, or -1
-  int link = -1;  // machine link, or -1
+  int link = -1;
   ContactLaws laws;
-  int triangle_buffer = 0;                     // link pairs: which triangles_by_thread_ buffer
+  int triangle_buffer = 0;                     // which triangles_by_thread_ buffer
   int triangles_begin = 0, triangles_end = 0;  // mesh candidates in that buffer
 };
 
@@ -54,7 +54,12 @@ class DemContactStage final : public ContactStage {
   std::vector<int> link_sensor_;  // per link: index into link_loads_, or -1
   std::vector<LinkLoad> link_loads_;
 
-  std::vector<CandidateContact> contacts_;
+  // Contacts are numbered k: the stem pairs first (broadphase_->segment_pairs(), k < stem
+  // count), then link_contacts_[k - stem count].
+  ContactLaws stem_pair_laws(const Model& model, const SegmentPair& p) const;
+  std::size_t contact_count() const { return stem_contact_count_ + link_contacts_.size(); }
+  std::vector<LinkContact> link_contacts_;
+  std::size_t stem_contact_count_ = 0;
   // Candidate triangles of the link contacts, per rebuilding thread, valid until the next rebuild.
   std::vector<ThreadBuffer<std::vector<int>>> triangles_by_thread_;
   std::vector<SegmentAxis> axes_;  // per segment, this step
@@ -73,7 +78,6 @@ class DemContactStage final : public ContactStage {
   static constexpr long kPowerBlock = 256;
   static constexpr long kPrefetchAhead = 8;  // contacts
   std::vector<ContactPower> block_power_;
-  std::size_t first_link_contact_ = 0;  // contacts_[first_link_contact_, end) are link contacts
   std::vector<ThreadBuffer<std::vector<HistoryCandidate>>> history_by_thread_;  // this step's candidates
   std::vector<int> seg_offsets_, seg_entries_;  // per segment: 2 * contact + side
   double absorbed_elastic_work_ = 0.0;  // J, work absorbed by elastic normal forces
@@ -115,37 +119,24 @@ void DemContactStage::update_machine(State& state) {
                                         link_velocity_, link_spin_);
 }
 
+ContactLaws DemContactStage::stem_pair_laws(const Model& model, const SegmentPair& p) const {
+  const int sa = model.segments.stem[p.a], sb = model.segments.stem[p.b];
+  ContactLaws laws;
+  laws.partner_of_a = model.stems[sb].material;
+  laws.partner_of_b = model.stems[sa].material;
+  laws.a = &matrix_->law(sa, laws.partner_of_a);
+  laws.b = &matrix_->law(sb, laws.partner_of_b);
+  return laws;
+}
+
 void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   const auto& seg = model.segments;
-  first_link_contact_ = 0;
-  if (!matrix_) {
-    contacts_.clear();
-  } else {
-    // Stem pairs: the laws of both sides (a pair whose matrix entry has no law is dropped).
-    // One contact per pair, written in place (the list keeps its memory between rebuilds);
-    // the rare pairs without a law are squeezed out afterwards, keeping the order.
-    const auto& pairs = broadphase_->segment_pairs();
-    const auto pair_count = static_cast<long>(pairs.size());
-    contacts_.resize(pairs.size());  // every entry is written below (no serial clearing)
-    long without_law = 0;
-#pragma omp parallel for schedule(static) reduction(+ : without_law) if(pair_count >= kParallelMinItems)
-    for (long k = 0; k < pair_count; ++k) {
-      const SegmentPair& p = pairs[k];
-      const int sa = seg.stem[p.a], sb = seg.stem[p.b];
-      const int ma = model.stems[sa].material, mb = model.stems[sb].material;
-      CandidateContact& c = contacts_[k];
-      c = CandidateContact{};
-      c.a = p.a;
-      c.b = p.b;
-      c.laws.a = &matrix_->law(sa, mb);
-      c.laws.b = &matrix_->law(sb, ma);
-      c.laws.partner_of_a = mb;
-      c.laws.partner_of_b = ma;
-      if (!c.laws.a->law || !c.laws.b->law) ++without_law;
-    }
-    if (without_law > 0) {
-      std::erase_if(contacts_, [](const CandidateContact& c) { return !c.laws.a->law || !c.laws.b->law; });
-    }
+  link_contacts_.clear();
+  // Stem pairs: the broadphase's list as it is (a pair whose matrix entry has no law is
+  // skipped where it touches).
+  const std::vector<SegmentPair>& pairs = broadphase_->segment_pairs();
+  stem_contact_count_ = matrix_ ? pairs.size() : 0;
+  if (matrix_) {
     // Link pairs with their candidate triangles near the segment, grown by the skin: until the
     // next rebuild the segment and the link each move less than half the skin, so the list
     // stays complete. Each thread keeps the triangles of its contacts in its own buffer.
@@ -153,13 +144,12 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
     triangles_by_thread_.resize(
         std::max<std::size_t>(triangles_by_thread_.size(), omp_get_max_threads()));
     for (auto& t : triangles_by_thread_) t.items.clear();
-    first_link_contact_ = contacts_.size();
-    append_in_index_order<CandidateContact>(
+    append_in_index_order<LinkContact>(
         static_cast<long>(link_pairs.size()),
-        [&](long k, std::vector<CandidateContact>& out) {
+        [&](long k, std::vector<LinkContact>& out) {
           const SegmentLinkPair& p = link_pairs[k];
           if (!link_bvh_[p.link]) return;
-          CandidateContact c;
+          LinkContact c;
           c.a = p.segment;
           c.link = p.link;
           c.laws.partner_of_a = machine_->link_partner[p.link];
@@ -180,25 +170,27 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
           c.triangles_end = static_cast<int>(buffer.size());
           out.push_back(c);
         },
-        contacts_, kParallelMinItems / 8);
+        link_contacts_, kParallelMinItems / 8);
   }
   // Per-segment rows of the contacts touching it (2 * contact + side), in contact order: each
   // thread places a contiguous block of contacts (deterministic gather).
-  const auto count = static_cast<long>(contacts_.size());
+  const auto count = static_cast<long>(contact_count());
+  const auto stem_count = static_cast<long>(stem_contact_count_);
   const int threads = count >= kParallelMinItems ? omp_get_max_threads() : 1;
   bucket_by_key(
       static_cast<long>(seg.size()), threads,
       [&](int t, auto&& put) {
         const auto [first, last] = thread_block(count, threads, t);
-        for (long k = first; k < last; ++k) {
-          const CandidateContact& c = contacts_[k];
-          put(c.a, static_cast<int>(2 * k));
-          if (c.b >= 0) put(c.b, static_cast<int>(2 * k + 1));
+        for (long k = first; k < std::min(last, stem_count); ++k) {
+          put(pairs[k].a, static_cast<int>(2 * k));
+          put(pairs[k].b, static_cast<int>(2 * k + 1));
         }
+        for (long k = std::max(first, stem_count); k < last; ++k)
+          put(link_contacts_[k - stem_count].a, static_cast<int>(2 * k));
       },
       seg_offsets_, seg_entries_);
-  active_.resize(contacts_.size());
-  forces_.resize(contacts_.size());
+  active_.resize(contact_count());
+  forces_.resize(contact_count());
 }
 
 ContactPower DemContactStage::compute(const Model& model, State& state, StageTimer& timer,
@@ -211,7 +203,9 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
   const double step = model.time_step > 0.0 ? model.time_step : 1e-6;
   timer.time(Stage::Narrowphase, [&] {
     compute_segment_axes(model, state, axes_);
-    const auto count = static_cast<long>(contacts_.size());
+    const auto count = static_cast<long>(contact_count());
+    const auto stem_count = static_cast<long>(stem_contact_count_);
+    const std::vector<SegmentPair>& pairs = broadphase_->segment_pairs();
     const long blocks = (count + kPowerBlock - 1) / kPowerBlock;
     block_power_.assign(static_cast<std::size_t>(blocks), ContactPower{});
     const int threads = count >= 256 ? omp_get_max_threads() : 1;
@@ -226,24 +220,33 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
       for (long block = 0; block < blocks; ++block) {
         ContactPower sums;
         for (long k = block * kPowerBlock; k < std::min(count, (block + 1) * kPowerBlock); ++k) {
-          const CandidateContact& c = contacts_[k];
-          // The partner's axis and station history are random accesses (contacts are in the
-          // order of a): ask for them a few contacts ahead.
-          if (k + kPrefetchAhead < count && contacts_[k + kPrefetchAhead].b >= 0) {
-            const int ahead = contacts_[k + kPrefetchAhead].b;
-            __builtin_prefetch(&axes_[ahead]);
-            __builtin_prefetch(&state.d_max[static_cast<std::size_t>(ahead) * model.stations_per_segment]);
-          }
           active_[k] = 0;
           PartnerMotion partner;
-          if (c.b >= 0) {
-            stem_pair_quadrature(model, axes_, c.a, c.b, q);
+          int a = -1, link = -1;
+          ContactLaws laws;
+          if (k < stem_count) {
+            const SegmentPair& p = pairs[k];
+            // The partner's axis and station history are random accesses (pairs are in the
+            // order of a): ask for them a few pairs ahead.
+            if (k + kPrefetchAhead < stem_count) {
+              const int ahead = pairs[k + kPrefetchAhead].b;
+              __builtin_prefetch(&axes_[ahead]);
+              __builtin_prefetch(&state.d_max[static_cast<std::size_t>(ahead) * model.stations_per_segment]);
+            }
+            stem_pair_quadrature(model, axes_, p.a, p.b, q);
             if (q.count == 0) continue;
-            partner.reference = state.position[c.b];
-            partner.velocity = state.velocity[c.b];
-            partner.angular_velocity = state.angular_velocity[c.b];
-            partner.mass = model.segments.mass[c.b];
+            laws = stem_pair_laws(model, p);
+            if (!laws.a->law || !laws.b->law) continue;
+            a = p.a;
+            partner.reference = state.position[p.b];
+            partner.velocity = state.velocity[p.b];
+            partner.angular_velocity = state.angular_velocity[p.b];
+            partner.mass = model.segments.mass[p.b];
           } else {
+            const LinkContact& c = link_contacts_[k - stem_count];
+            a = c.a;
+            link = c.link;
+            laws = c.laws;
             const Eigen::Isometry3d& pose = link_poses_[c.link];
             const std::vector<int>& buffer = triangles_by_thread_[c.triangle_buffer].items;
             const std::span<const int> triangles(buffer.data() + c.triangles_begin,
@@ -254,7 +257,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
             partner.angular_velocity = link_spin_[c.link];
             partner.mass = 0.0;
           }
-          evaluate_contact(model, state, c.a, partner, c.laws, q, step, r, history);
+          evaluate_contact(model, state, a, partner, laws, q, step, r, history);
           sums.elastic_energy += r.elastic_energy;
           if (!r.active) continue;
           // 1: forces in forces_[k]; 2: active without force (nothing to gather).
@@ -265,8 +268,8 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
           sums.damping += r.damping_power;
           sums.friction += r.friction_power;
           // The machine's work rate on the stem: the force on the stem at the link's velocity.
-          if (c.link >= 0)
-            sums.machine += -r.force_b.dot(link_velocity_[c.link]) - r.torque_b.dot(link_spin_[c.link]);
+          if (link >= 0)
+            sums.machine += -r.force_b.dot(link_velocity_[link]) - r.torque_b.dot(link_spin_[link]);
         }
         block_power_[block] = sums;
       }
@@ -309,8 +312,8 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
     power.machine += b.machine;
   }
   for (LinkLoad& l : link_loads_) l = LinkLoad{};
-  for (std::size_t k = first_link_contact_; k < contacts_.size(); ++k) {
-    const int sensor = link_sensor_[contacts_[k].link];
+  for (std::size_t k = stem_contact_count_; k < contact_count(); ++k) {
+    const int sensor = link_sensor_[link_contacts_[k - stem_contact_count_].link];
     if (active_[k] != 1 || sensor < 0) continue;
     link_loads_[sensor].force += forces_[k].force_b;
     link_loads_[sensor].torque += forces_[k].torque_b;
