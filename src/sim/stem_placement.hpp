@@ -13,6 +13,7 @@ namespace stemsim {
 struct PlacedStem {
   Vec3 a, b;      // m, chord end points
   double radius;  // m, capsule radius covering the stem
+  Vec3 lo, hi;    // m, the capsule's axis-aligned bounding box
 };
 
 /// Pose of the `index`-th stem of a group. For Fill placement, draws random poses until the

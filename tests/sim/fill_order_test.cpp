@@ -1,5 +1,6 @@
-// A random fill is numbered along a Morton curve (sim/stem_placement.hpp): stems close in
-// space get close numbers, so contact partners' data lies close in memory.
+// A random fill (sim/stem_placement.hpp) places its stems inside the region without overlaps,
+// and numbers them along a Morton curve: stems close in space get close numbers, so contact
+// partners' data lies close in memory.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <random>
 #include <set>
 
+#include "geometry/segment_segment.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/stem_placement.hpp"
 #include "wheat_fixture.hpp"
@@ -69,6 +71,40 @@ TEST(FillOrder, ConsecutiveStemsOfAFillAreNeighboursInSpace) {
   // Morton curve 400 points in a cube are ~ side / 400^(1/3) apart, with a few long jumps.
   std::cout << "consecutive " << consecutive << " m, all pairs " << all_pairs << " m\n";
   EXPECT_LT(consecutive, 0.35 * all_pairs) << consecutive << " m vs " << all_pairs << " m";
+}
+
+TEST(FillPlacement, StemsLieInsideTheRegionAndOverlapNoOtherStem) {
+  // 450 stems of 30 mm in a 0.1 m cube (~14 % of it inside their capsules): most random
+  // tries are refused.
+  const BuiltScenario b = build_scenario(test::random_fill("fill-overlap", 450, 3, 0.03, 0.1));
+  const Model& m = *b.model;
+  ASSERT_EQ(m.stems.size(), 450u);
+  const auto n = m.segments.size();
+  std::vector<Vec3> e0(n), e1(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const Vec3 half = b.state.orientation[s] * Vec3(m.segments.half_length[s], 0, 0);
+    e0[s] = b.state.position[s] - half;
+    e1[s] = b.state.position[s] + half;
+    const double r = m.segments.radius[s];
+    for (const Vec3& e : {e0[s], e1[s]}) {
+      EXPECT_TRUE((e.array() >= r - 1e-12).all() && (e.array() <= 0.1 - r + 1e-12).all())
+          << "segment " << s << " leaves the region";
+    }
+  }
+  long pairs = 0, closest_pairs = 0;
+  double closest = 1e300;  // m, smallest gap between segments of different stems
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (m.segments.stem[i] == m.segments.stem[j]) continue;
+      ++pairs;
+      const double gap = closest_segment_segment(e0[i], e1[i], e0[j], e1[j]).distance -
+                         m.segments.radius[i] - m.segments.radius[j];
+      if (gap < 1e-3) ++closest_pairs;
+      closest = std::min(closest, gap);
+    }
+  EXPECT_GE(closest, -1e-12) << "two stems of the fill overlap";
+  // The fill is dense: many stems were placed less than a millimetre apart.
+  EXPECT_GT(closest_pairs, 100) << closest_pairs << " of " << pairs;
 }
 
 }  // namespace
