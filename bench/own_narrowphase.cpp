@@ -46,23 +46,6 @@ struct MachineFrame {
   }
 };
 
-ContactLaws stem_laws(const Model& model, const ContactMatrix& m, const SegmentPair& p) {
-  const int sa = model.segments.stem[p.a], sb = model.segments.stem[p.b];
-  ContactLaws laws;
-  laws.partner_of_a = model.stems[sb].material;
-  laws.partner_of_b = model.stems[sa].material;
-  laws.a = &m.law(sa, laws.partner_of_a);
-  laws.b = &m.law(sb, laws.partner_of_b);
-  return laws;
-}
-
-ContactLaws link_laws(const Model& model, const ContactMatrix& m, const SegmentLinkPair& p) {
-  ContactLaws laws;
-  laws.partner_of_a = model.machine->link_partner[p.link];
-  laws.a = &m.law(model.segments.stem[p.segment], laws.partner_of_a);
-  return laws;
-}
-
 }  // namespace
 
 CandidatePairs candidate_pairs(const Model& model, const State& state) {
@@ -106,7 +89,8 @@ OwnNarrowphaseTiming time_own_narrowphase(const Model& model, const State& state
     partner.angular_velocity = state.angular_velocity[p.b];
     partner.mass = model.segments.mass[p.b];
     history.clear();
-    evaluate_contact(model, state, p.a, partner, stem_laws(model, matrix, p), q, dt, result, history);
+    evaluate_contact(model, state, p.a, partner, stem_pair_laws(model, matrix, p.a, p.b), q, dt,
+                     result, history);
     return result.active;
   };
   auto mesh_pair = [&](const SegmentLinkPair& p, bool with_law) {
@@ -125,8 +109,8 @@ OwnNarrowphaseTiming time_own_narrowphase(const Model& model, const State& state
     partner.velocity = frame.velocity[p.link];
     partner.angular_velocity = frame.spin[p.link];
     history.clear();
-    evaluate_contact(model, state, p.segment, partner, link_laws(model, matrix, p), q, dt, result,
-                     history);
+    evaluate_contact(model, state, p.segment, partner, link_laws(model, matrix, p.segment, p.link),
+                     q, dt, result, history);
     return result.active;
   };
 

@@ -5,6 +5,7 @@
 
 #include "contact/friction.hpp"
 #include "contact/series_split.hpp"
+#include "sim/machine_model.hpp"
 
 namespace stemsim {
 
@@ -157,6 +158,23 @@ NormalSums point_law_force(const PointLaw& law, const AxisQuadrature& q,
 }
 
 }  // namespace
+
+ContactLaws stem_pair_laws(const Model& model, const ContactMatrix& matrix, int a, int b) {
+  const int sa = model.segments.stem[a], sb = model.segments.stem[b];
+  ContactLaws laws;
+  laws.partner_of_a = model.stems[sb].material;
+  laws.partner_of_b = model.stems[sa].material;
+  laws.a = &matrix.law(sa, laws.partner_of_a);
+  laws.b = &matrix.law(sb, laws.partner_of_b);
+  return laws;
+}
+
+ContactLaws link_laws(const Model& model, const ContactMatrix& matrix, int a, int link) {
+  ContactLaws laws;
+  laws.partner_of_a = model.machine->link_partner[link];
+  laws.a = &matrix.law(model.segments.stem[a], laws.partner_of_a);
+  return laws;
+}
 
 void apply_history(const std::vector<HistoryCandidate>& history, State& state) {
   apply_history(history, state, 0, static_cast<int>(state.d_max.size()));

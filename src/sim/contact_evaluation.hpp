@@ -49,6 +49,11 @@ struct ContactLaws {
   int partner_of_b = -1;
 };
 
+/// The laws of stem segments a and b in contact: each one's stem against the other's material.
+ContactLaws stem_pair_laws(const Model& model, const ContactMatrix& matrix, int a, int b);
+/// The law of stem segment a against machine link `link` (its material in model.machine).
+ContactLaws link_laws(const Model& model, const ContactMatrix& matrix, int a, int link);
+
 /// Evaluates the contact of segment a with its partner from the quadrature points.
 /// `dt` (s) sets the automatic Werner–Haff viscosity. Line laws append the deformation each
 /// touched history station reached (one entry per station, its largest) to `history`.

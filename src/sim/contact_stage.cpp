@@ -56,7 +56,6 @@ class DemContactStage final : public ContactStage {
 
   // Contacts are numbered k: the stem pairs first (broadphase_->segment_pairs(), k < stem
   // count), then link_contacts_[k - stem count].
-  ContactLaws stem_pair_laws(const Model& model, const SegmentPair& p) const;
   std::size_t contact_count() const { return stem_contact_count_ + link_contacts_.size(); }
   std::vector<LinkContact> link_contacts_;
   std::size_t stem_contact_count_ = 0;
@@ -83,7 +82,7 @@ class DemContactStage final : public ContactStage {
   double absorbed_elastic_work_ = 0.0;  // J, work absorbed by elastic normal forces
   double stored_elastic_energy_ = 0.0;  // J, now
   double initial_elastic_energy_ = 0.0;  // J, at the first compute (the initial state)
-  bool computed_ = false;
+  bool computed_ = false;                // compute() has run: initial_elastic_energy_ is set
 };
 
 DemContactStage::DemContactStage(const Model& model) {
@@ -119,16 +118,6 @@ void DemContactStage::update_machine(State& state) {
                                         link_velocity_, link_spin_);
 }
 
-ContactLaws DemContactStage::stem_pair_laws(const Model& model, const SegmentPair& p) const {
-  const int sa = model.segments.stem[p.a], sb = model.segments.stem[p.b];
-  ContactLaws laws;
-  laws.partner_of_a = model.stems[sb].material;
-  laws.partner_of_b = model.stems[sa].material;
-  laws.a = &matrix_->law(sa, laws.partner_of_a);
-  laws.b = &matrix_->law(sb, laws.partner_of_b);
-  return laws;
-}
-
 void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   const auto& seg = model.segments;
   link_contacts_.clear();
@@ -152,8 +141,7 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
           LinkContact c;
           c.a = p.segment;
           c.link = p.link;
-          c.laws.partner_of_a = machine_->link_partner[p.link];
-          c.laws.a = &matrix_->law(seg.stem[p.segment], c.laws.partner_of_a);
+          c.laws = link_laws(model, *matrix_, p.segment, p.link);
           if (!c.laws.a->law) return;
           thread_local std::vector<int> found;
           const Eigen::Isometry3d local_T_world = link_poses_[p.link].inverse();
@@ -235,7 +223,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
             }
             stem_pair_quadrature(model, axes_, p.a, p.b, q);
             if (q.count == 0) continue;
-            laws = stem_pair_laws(model, p);
+            laws = stem_pair_laws(model, *matrix_, p.a, p.b);
             if (!laws.a->law || !laws.b->law) continue;
             a = p.a;
             partner.reference = state.position[p.b];
