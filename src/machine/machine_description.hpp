@@ -37,6 +37,11 @@ struct MachineJoint {
   Vec3 axis = Vec3::Zero();  // unit, joint frame; zero for fixed joints
   double lower = 0.0;        // m or rad (URDF <limit>; -inf for continuous joints)
   double upper = 0.0;        // m or rad (+inf for continuous joints)
+  // URDF <mimic joint multiplier offset>, resolved through chains of mimics to a joint that
+  // mimics none: position = mimic_multiplier * position(mimic_of) + mimic_offset.
+  int mimic_of = -1;             // index into MachineDescription::joints; -1: no mimic
+  double mimic_multiplier = 1.0;
+  double mimic_offset = 0.0;     // m or rad
 };
 
 struct MachineDescription {

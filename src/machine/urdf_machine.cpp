@@ -150,6 +150,40 @@ MachineJoint convert_joint(const urdf::Joint& joint, const Context& ctx) {
   return out;
 }
 
+/// URDF <mimic>: each mimicking joint follows the joint its chain of mimics ends at,
+/// q = multiplier q_source + offset, the chain's multipliers and offsets composed.
+void resolve_mimics(const std::vector<urdf::JointConstSharedPtr>& joints, const Context& ctx,
+                    MachineDescription& out) {
+  const auto n = static_cast<int>(joints.size());
+  for (int j = 0; j < n; ++j) {
+    if (!joints[j]->mimic || out.joints[j].type == JointType::Fixed) continue;
+    double multiplier = 1.0, offset = 0.0;
+    int at = j;
+    for (int hops = 0; joints[at]->mimic; ++hops) {
+      const urdf::JointMimic& mimic = *joints[at]->mimic;
+      // Errors name the <mimic> element that is wrong (the chain's link, not where it began).
+      const std::string key = "joint[" + joints[at]->name + "].mimic.joint";
+      const int line = ctx.locator.joint_child_line(joints[at]->name, "mimic");
+      const int next = out.find_joint(mimic.joint_name);
+      if (next < 0 || out.joints[next].type == JointType::Fixed) {
+        throw InputError(ctx.label, line, key, "the name of a prismatic or revolute joint of the URDF",
+                         next < 0 ? "\"" + mimic.joint_name + "\", no such joint"
+                                  : "\"" + mimic.joint_name + "\", a fixed joint");
+      }
+      if (hops >= n) {
+        throw InputError(ctx.label, line, key, "a chain of mimics that ends at a joint that mimics none",
+                         "a cycle through \"" + mimic.joint_name + "\"");
+      }
+      offset += multiplier * mimic.offset;  // q_at = m_at q_next + o_at, composed from the start
+      multiplier *= mimic.multiplier;
+      at = next;
+    }
+    out.joints[j].mimic_of = at;
+    out.joints[j].mimic_multiplier = multiplier;
+    out.joints[j].mimic_offset = offset;
+  }
+}
+
 std::string read_text(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in || std::filesystem::is_directory(file))
@@ -224,6 +258,7 @@ MachineDescription load_urdf(const std::filesystem::path& urdf,
     j.child_link = link_index.at(joint->child_link_name);
     out.joints.push_back(std::move(j));
   }
+  resolve_mimics(joints_in_order, ctx, out);
   out.root_link = 0;
   return out;
 }

@@ -21,18 +21,28 @@ constexpr const char* kDefaultLinkMaterial = "steel";
 /// A motion may not take its joint past the URDF <limit lower upper> within the run (the
 /// machine cannot go there: a stroke longer than the part's travel is a scenario error). A
 /// zero range (lower = upper, urdfdom's value when the attributes are left out) and a
-/// continuous joint have no position limit.
+/// continuous joint have no position limit. With `source`, `joint` mimics that driven joint
+/// (URDF <mimic>) and is checked against its own limits at q = multiplier q_source + offset.
 void check_within_limits(const Scenario& sc, const MachineJoint& joint, const MotionProfile& motion,
-                         const std::string& key, int line) {
+                         const std::string& key, int line, const MachineJoint* source = nullptr) {
+  const double multiplier = source ? joint.mimic_multiplier : 1.0;
+  const double offset = source ? joint.mimic_offset : 0.0;
   if (!(joint.upper > joint.lower)) return;
-  const MotionProfile::Range r = motion.position_range(sc.simulation.duration);
+  MotionProfile::Range r = motion.position_range(sc.simulation.duration);
+  r.lowest = multiplier * r.lowest + offset;
+  r.highest = multiplier * r.highest + offset;
+  if (multiplier < 0.0) {
+    std::swap(r.lowest, r.highest);
+    std::swap(r.t_lowest, r.t_highest);
+  }
   const double tolerance = 1e-9 * std::max({1.0, std::abs(joint.lower), std::abs(joint.upper)});
   const char* unit = joint.type == JointType::Revolute ? "rad" : "m";
   auto fail = [&](double x, double t) {
     throw InputError(sc.file, line, key,
-                     fmt::format("a motion within the limits of joint {} in {}: [{:.6g}, {:.6g}] {} "
+                     fmt::format("a motion within the limits of joint {}{} in {}: [{:.6g}, {:.6g}] {} "
                                  "(or a shorter simulation.duration)",
-                                 joint.name, sc.machine_file, joint.lower, joint.upper, unit),
+                                 joint.name, source ? " (it mimics " + source->name + ")" : std::string(),
+                                 sc.machine_file, joint.lower, joint.upper, unit),
                      fmt::format("{:.6g} {} at t = {:.6g} s", x, unit, t));
   };
   if (r.lowest < joint.lower - tolerance) fail(r.lowest, r.t_lowest);
@@ -80,11 +90,21 @@ std::shared_ptr<MachineModel> load_machine(const Scenario& sc) {
     if (d.joints[j].type == JointType::Fixed) {
       throw InputError(sc.file, line, key, "a prismatic or revolute joint", m.joint + " is fixed");
     }
+    if (d.joints[j].mimic_of >= 0) {
+      const std::string& source = d.joints[d.joints[j].mimic_of].name;
+      throw InputError(sc.file, line, key, "a joint that mimics no other (give the motion to " + source + ")",
+                       m.joint + " follows " + source + " by its <mimic> in " + sc.machine_file);
+    }
     machine->joint_motion[j].emplace(m.profile);
     const SourceRef& at = m.profile.source;
-    check_within_limits(sc, d.joints[j], *machine->joint_motion[j],
-                        at.key.empty() ? "motion." + std::to_string(i) + ".profile" : at.key,
-                        at.line > 0 ? at.line : line);
+    const std::string profile_key = at.key.empty() ? "motion." + std::to_string(i) + ".profile" : at.key;
+    const int profile_line = at.line > 0 ? at.line : line;
+    check_within_limits(sc, d.joints[j], *machine->joint_motion[j], profile_key, profile_line);
+    for (const MachineJoint& follower : d.joints) {
+      if (follower.mimic_of == j)
+        check_within_limits(sc, follower, *machine->joint_motion[j], profile_key, profile_line,
+                            &d.joints[j]);
+    }
   }
 
   // A link moves when a driven joint lies on its chain to the root (joints are in topological
@@ -92,7 +112,7 @@ std::shared_ptr<MachineModel> load_machine(const Scenario& sc) {
   std::vector<int> carrier(links, -1);
   for (std::size_t j = 0; j < d.joints.size(); ++j) {
     const MachineJoint& joint = d.joints[j];
-    carrier[joint.child_link] = machine->joint_motion[j] ? static_cast<int>(j) : carrier[joint.parent_link];
+    carrier[joint.child_link] = machine->driven(j) ? static_cast<int>(j) : carrier[joint.parent_link];
   }
   for (std::size_t l = 0; l < links; ++l) {
     if (carrier[l] >= 0) {

@@ -8,7 +8,6 @@
 #include <functional>
 #include <numbers>
 
-#include "app/run_scenario.hpp"
 #include "scenario/scenario_reader.hpp"
 #include "sim/machine_model.hpp"
 #include "sim/model_builder.hpp"
@@ -49,11 +48,7 @@ std::vector<double> expect_sensor_positions(const std::string& scenario, const A
                                             double travel) {
   TempDir out("motion");
   const Scenario sc = read_scenario(data_dir() / scenario);
-  RunOptions options;
-  options.out_dir = out.path();
-  options.quiet = true;
-  EXPECT_EQ(run_scenario(sc, options).exit_code, 0);
-  const CsvTable sensors = read_csv(out / "sensors.csv");
+  const CsvTable sensors = run_for_sensors(sc, out.path());
   const std::vector<double> time = sensors.column("time");
   const std::vector<double> position = sensors.column("top_plate.position");
   EXPECT_GE(time.size(), 100u);

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "app/run_scenario.hpp"
+
 namespace stemsim::test {
 
 namespace fs = std::filesystem;
@@ -18,6 +20,14 @@ std::vector<double> CsvTable::column(const std::string& name) const {
   }
   ADD_FAILURE() << "no column '" << name << "'";
   return {};
+}
+
+CsvTable run_for_sensors(const Scenario& sc, const fs::path& out_dir) {
+  RunOptions options;
+  options.out_dir = out_dir;
+  options.quiet = true;
+  EXPECT_EQ(run_scenario(sc, options).exit_code, 0) << sc.file;
+  return read_csv(out_dir / "sensors.csv");
 }
 
 CsvTable read_csv(const fs::path& file) {

@@ -7,6 +7,7 @@
 
 #include "cli_runner.hpp"
 #include "repo_paths.hpp"
+#include "scenario/scenario.hpp"
 #include "temp_dir.hpp"
 #include "text_file.hpp"
 
@@ -28,6 +29,9 @@ void write_plate_obj(const std::filesystem::path& file, double size, int nx, int
 
 /// This folder's data/.
 std::filesystem::path data_dir();
+
+/// Runs the scenario quietly into `out_dir` (the run must succeed) and returns its sensors.csv.
+CsvTable run_for_sensors(const Scenario& sc, const std::filesystem::path& out_dir);
 
 /// True in the sanitizer build, where runs are shortened.
 constexpr bool kSanitized =
