@@ -1,6 +1,7 @@
 #include "sim/model_builder.hpp"
 
 #include <cmath>
+#include <numeric>
 #include <fmt/format.h>
 
 #include "core/input_error.hpp"
@@ -86,7 +87,7 @@ BuiltScenario build_scenario(const Scenario& sc) {
     // A random fill is numbered along a space-filling curve (neighbours in space are
     // neighbours in memory); a line keeps its order.
     std::vector<int> order(group.count);
-    for (int k = 0; k < group.count; ++k) order[k] = k;
+    std::iota(order.begin(), order.end(), 0);
     if (group.placement.type == PlacementSpec::Type::Fill)
       order = morton_order(centres, group.placement.region);
     for (const int k : order) {

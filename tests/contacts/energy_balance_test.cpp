@@ -21,8 +21,7 @@ TEST(EnergyBalance, ClosesForARunThatStartsWithTheStemsPressed) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(read_text(dir / "out" / "summary.json"));
   const auto& energy = summary["energy"];
-  // The contacts still hold elastic energy (the plate kept pressing), of the order of the
-  // kinetic energy the released pre-load gave the stems.
+  // The contacts still hold elastic energy (the plate kept pressing).
   EXPECT_GT(energy["elastic"].get<double>(), 0.0);
   EXPECT_GE(energy["dissipated"]["plastic"].get<double>(), 0.0) << energy.dump();
   EXPECT_LT(energy["balance_error"].get<double>(), 1e-2) << energy.dump();
