@@ -1,5 +1,5 @@
 # One static library per concept folder; the app links them together.
-set(STEMSIM_MODULES core scenario contact geometry machine output sim fit)
+set(STEMSIM_MODULES core scenario contact geometry machine output sim fit report)
 foreach(module ${STEMSIM_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})

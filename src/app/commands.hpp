@@ -25,9 +25,15 @@ int check_command(const CheckCommand& cmd);
 struct RegressCommand {
   std::vector<std::string> paths;
   std::string out_dir = "regress-out";
-  int threads = 0;
+  int threads = 0;      // per run; 0 = the cores shared out over the jobs
+  int jobs = 1;         // runs at a time
+  std::string junit;    // JUnit XML file ("" = none)
+  std::string report;   // HTML report file ("" = none)
+  bool update = false;  // rewrite expected values and reference curves from this run
+  bool quiet = false;
 };
-/// Runs every scenario with an expect: block; exit 1 when any expectation fails.
+/// Runs every scenario with an expect: block; exit 1 when any expectation fails, 2 on bad
+/// input (also a metric, column or reference that does not exist).
 int regress_command(const RegressCommand& cmd);
 
 }  // namespace stemsim

@@ -35,7 +35,15 @@ int main(int argc, char** argv) {
       app.add_subcommand("regress", "Run scenarios with expect: blocks and compare");
   regress_cmd->add_option("paths", regress.paths, "Scenario files or folders")->required();
   regress_cmd->add_option("--out", regress.out_dir, "Output folder (default: regress-out)");
-  regress_cmd->add_option("--threads", regress.threads, "Threads")->check(CLI::NonNegativeNumber);
+  regress_cmd->add_option("--threads", regress.threads, "Threads per run (default: cores / jobs)")
+      ->check(CLI::NonNegativeNumber);
+  regress_cmd->add_option("--jobs", regress.jobs, "Scenarios run in parallel (default 1)")
+      ->check(CLI::PositiveNumber);
+  regress_cmd->add_option("--junit", regress.junit, "Write JUnit XML to this file");
+  regress_cmd->add_option("--report", regress.report, "Write a self-contained HTML report");
+  regress_cmd->add_flag("--update", regress.update,
+                        "Rewrite expected values and reference curves from this run");
+  regress_cmd->add_flag("--quiet", regress.quiet, "No per-run progress lines");
 
   FitCommand fit;
   auto* fit_cmd = add_fit_subcommand(app, fit);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "app/energy_release_check.hpp"
+#include "app/expectation_check.hpp"
 #include "app/output_records.hpp"
 #include "app/progress.hpp"
 #include "output/sensors_csv.hpp"
@@ -204,28 +205,22 @@ RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
   if (exit_code == 3) summary.extra["unstable"] = failure;
   const std::vector<std::string> warnings = energy_release_warnings(m, sim.state());
   if (!warnings.empty()) summary.extra["warnings"] = warnings;
-  // Expectations are evaluated on the summary document itself.
   const nlohmann::json probes = probes_json(sc, probes_start, probe_positions(sc, sim));
-  auto document = [&] {
-    nlohmann::json d = summary_to_json(summary);
-    if (!probes.empty()) d["probes"] = probes;
-    return d;
-  };
-  nlohmann::json doc = document();
-  bool all_passed = true;
-  for (const ExpectSpec& x : sc.expect) {
-    ExpectResult r = evaluate_expectation(doc, x.metric, x.value, x.rel_tol, x.abs_tol);
-    all_passed = all_passed && r.passed;
-    summary.expect.push_back(r);
-  }
-  doc = document();
+  nlohmann::json doc = summary_to_json(summary);
+  if (!probes.empty()) doc["probes"] = probes;
 
   if (exit_code != 3) write_stems_csv(options.out_dir / "stems.csv", segment_records(sim));
   if (!log.link_names().empty()) {
     log.write(options.out_dir / "sensors.csv");
     if (sc.output.plots) write_force_plots(options.out_dir, sim, log);
   }
+  // Expectations are evaluated on the summary document and the sensors.csv just written; a
+  // metric or column that does not exist is bad input (exit 2) once summary.json is written.
+  const ExpectationOutcome checked = check_run_expectations(sc, doc, options.out_dir);
+  doc["expect"] = checked.json;
+  const bool all_passed = checked.all_passed;
   write_summary(options.out_dir / "summary.json", doc);
+  if (checked.error) throw *checked.error;
   if (exit_code == 0 && !all_passed) exit_code = 1;
   if (!options.quiet) {
     fmt::print("done: {} steps in {:.3g} s wall ({:.3g} segment-steps/s), energy balance error "

@@ -1,7 +1,16 @@
 // Run settings: `simulation`, `output`, `expect` (interface.md; physics.md §5).
+#include <fmt/format.h>
+
+#include <limits>
+
 #include "scenario/section_readers.hpp"
 
 namespace stemsim {
+
+namespace {
+// An absent curve tolerance: that error is not bounded.
+constexpr double kNoTolerance = std::numeric_limits<double>::infinity();
+}  // namespace
 
 SimulationSpec read_simulation(const YamlValue& value) {
   const YamlMap m = value.map();
@@ -46,13 +55,36 @@ OutputSpec read_output(const YamlValue& value) {
   return o;
 }
 
-ExpectSpec read_expect(const YamlValue& value) {
+ExpectSpec read_expect(const YamlValue& value, const std::filesystem::path& base_dir) {
   const YamlMap m = value.map();
-  m.keys({"metric", "value", "rel_tol", "abs_tol"});
   ExpectSpec e;
   e.source = value.source();
+  if (m.has("curve")) {
+    m.keys({"curve", "x", "reference", "rms_tol", "max_tol"});
+    e.kind = ExpectSpec::Kind::Curve;
+    e.curve = m.text("curve");
+    e.x = m.text("x");
+    if (e.curve.empty()) m.required("curve").fail("a sensors.csv column, e.g. top_plate.fz");
+    if (e.x.empty()) m.required("x").fail("a sensors.csv column, e.g. time");
+    // The reference may not exist yet: `regress --update` writes it.
+    e.reference = resolve_path(m.required("reference"), base_dir, false).string();
+    if (!m.has("rms_tol") && !m.has("max_tol")) value.fail("rms_tol and/or max_tol (> 0)");
+    e.rms_tol = m.number_or("rms_tol", Range::positive(), kNoTolerance);
+    e.max_tol = m.number_or("max_tol", Range::positive(), kNoTolerance);
+    return e;
+  }
   e.metric = m.text("metric");
   if (e.metric.empty()) m.required("metric").fail("a metric name, e.g. peak_force.top_plate");
+  if (m.has("min") || m.has("max")) {
+    m.keys({"metric", "min", "max"});
+    e.kind = ExpectSpec::Kind::Range;
+    if (const auto v = m.optional("min")) e.min = v->number();
+    if (const auto v = m.optional("max")) e.max = v->number();
+    if (e.min && e.max && *e.min > *e.max)
+      m.required("max").fail(fmt::format("a number >= min ({})", *e.min));
+    return e;
+  }
+  m.keys({"metric", "value", "rel_tol", "abs_tol"});
   e.value = m.number("value", Range::any());
   e.rel_tol = m.number_or("rel_tol", Range::non_negative(), 0.0);
   e.abs_tol = m.number_or("abs_tol", Range::non_negative(), 0.0);

@@ -223,11 +223,21 @@ struct OutputSpec {
   std::vector<ProbeSpec> probes;
 };
 
+/// One `expect:` entry (interface.md "Regression, sweeps, reports"): a summary metric against a
+/// value with a tolerance, a metric within [min, max], or a golden curve (a sensors.csv column
+/// against a reference CSV, errors relative to the reference's peak |y|).
 struct ExpectSpec {
-  std::string metric;  // e.g. "peak_force.top_plate"
-  double value = 0.0;
+  enum class Kind { Value, Range, Curve };
+  Kind kind = Kind::Value;
+  std::string metric;  // Value, Range: dotted summary key, e.g. "peak_force.top_plate"
+  double value = 0.0;  // Value
   double rel_tol = 0.0;
   double abs_tol = 0.0;
+  std::optional<double> min, max;  // Range: at least one given
+  std::string curve, x;            // Curve: sensors.csv columns (y and x)
+  std::string reference;           // Curve: absolute path of the reference CSV (may not exist yet)
+  double rms_tol = 0.0;            // Curve: RMS error / reference peak |y|
+  double max_tol = 0.0;            // Curve: largest error / reference peak |y|
   SourceRef source;
 };
 

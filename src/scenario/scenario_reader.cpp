@@ -104,7 +104,7 @@ Scenario read_scenario(const std::filesystem::path& file,
   s.simulation = read_simulation(top.required("simulation"));
   if (const auto v = top.optional("output")) s.output = read_output(*v);
   if (const auto v = top.optional("expect"))
-    for (const auto& item : v->items()) s.expect.push_back(read_expect(item));
+    for (const auto& item : v->items()) s.expect.push_back(read_expect(item, doc.dir));
   return s;
 }
 

@@ -46,6 +46,7 @@ void read_motion_table(const std::filesystem::path& csv, MotionProfileSpec& prof
 
 SimulationSpec read_simulation(const YamlValue& value);
 OutputSpec read_output(const YamlValue& value);
-ExpectSpec read_expect(const YamlValue& value);
+/// `expect.<i>`: a value, a [min, max] range or a golden curve (reference relative to base_dir).
+ExpectSpec read_expect(const YamlValue& value, const std::filesystem::path& base_dir);
 
 }  // namespace stemsim

@@ -1,0 +1,99 @@
+#include "app/child_runs.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include <fmt/format.h>
+
+extern char** environ;
+
+namespace stemsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path self_executable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find this program's path (/proc/self/exe)");
+  return p;
+}
+
+fs::path temporary_log(const fs::path& log) {
+  return fs::path(log.string() + fmt::format(".tmp.{}", ::getpid()));
+}
+
+pid_t spawn(const fs::path& exe, const ChildJob& job) {
+  fs::create_directories(job.log.parent_path());
+  const std::string log = temporary_log(job.log).string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<std::string> storage{exe.string()};
+  storage.insert(storage.end(), job.args.begin(), job.args.end());
+  std::vector<char*> argv;
+  for (std::string& s : storage) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", exe.string(), std::strerror(rc)));
+  return pid;
+}
+
+int exit_code_of(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return 255;
+}
+
+}  // namespace
+
+std::vector<int> run_children(const std::vector<ChildJob>& jobs, int parallel,
+                              const std::function<void(std::size_t, int)>& on_done) {
+  const fs::path exe = self_executable();
+  std::vector<int> codes(jobs.size(), -1);
+  std::map<pid_t, std::size_t> running;
+  std::size_t next = 0;
+  parallel = std::max(1, parallel);
+  while (next < jobs.size() || !running.empty()) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+      running.emplace(spawn(exe, jobs[next]), next);
+      ++next;
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(fmt::format("waiting for runs: {}", std::strerror(errno)));
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;  // not one of ours
+    const std::size_t k = it->second;
+    running.erase(it);
+    codes[k] = exit_code_of(status);
+    std::error_code ec;
+    fs::rename(temporary_log(jobs[k].log), jobs[k].log, ec);
+    if (on_done) on_done(k, codes[k]);
+  }
+  return codes;
+}
+
+int threads_per_child(int requested, int jobs) {
+  if (requested > 0) return requested;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, cores / std::max(1, jobs));
+}
+
+}  // namespace stemsim

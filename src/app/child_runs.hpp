@@ -1,0 +1,27 @@
+#pragma once
+// Runs jobs as child processes of this executable (`stemsim run ...`), at most N at a time.
+// Each child's stdout and stderr go to its own log file, written under a temporary name and
+// renamed when the child ends. Children are independent processes, so a run's outputs do not
+// depend on what else runs next to it.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace stemsim {
+
+struct ChildJob {
+  std::vector<std::string> args;  // arguments after the program name, e.g. {"run", "s.yaml"}
+  std::filesystem::path log;      // stdout + stderr of the child
+};
+
+/// Exit codes in job order; a child killed by a signal gives 128 + the signal number.
+/// `on_done(index, code)` is called as each job ends (in completion order).
+std::vector<int> run_children(const std::vector<ChildJob>& jobs, int parallel,
+                              const std::function<void(std::size_t, int)>& on_done = {});
+
+/// Threads for each child when `jobs` run side by side: `requested` if > 0, else the cores
+/// shared out (at least 1).
+int threads_per_child(int requested, int jobs);
+
+}  // namespace stemsim

@@ -1,0 +1,96 @@
+#include "report/html_report.hpp"
+
+#include <fmt/format.h>
+
+#include "core/atomic_file.hpp"
+#include "report/report_assets.hpp"
+
+namespace stemsim {
+namespace {
+
+using nlohmann::json;
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string text_of(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+std::string table_html(const json& table) {
+  std::string out = "<table class=\"results\" id=\"results\">\n<thead><tr>";
+  for (const json& c : table.value("columns", json::array())) out += "<th>" + escape(text_of(c)) + "</th>";
+  out += "</tr></thead>\n<tbody>\n";
+  for (const json& row : table.value("rows", json::array())) {
+    const std::string status = row.value("status", "");
+    out += fmt::format("<tr class=\"result {}\" data-status=\"{}\">", escape(status), escape(status));
+    const json& cells = row.value("cells", json::array());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const bool last = i + 1 == cells.size();
+      out += last && !status.empty() ? fmt::format("<td class=\"status-{}\">", escape(status)) : "<td>";
+      out += escape(text_of(cells[i])) + "</td>";
+    }
+    out += "</tr>\n";
+  }
+  return out + "</tbody>\n</table>\n";
+}
+
+// The JSON embedded in a <script> element: "</" must not appear in it.
+std::string script_safe(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '<' && i + 1 < s.size() && s[i + 1] == '/') {
+      out += "<\\/";
+      ++i;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string html_report(const json& data) {
+  std::string body;
+  body += "<h1>" + escape(data.value("title", "stemsim report")) + "</h1>\n";
+  if (data.contains("subtitle"))
+    body += "<p class=\"subtitle\">" + escape(data.value("subtitle", "")) + "</p>\n";
+  if (data.contains("table")) body += table_html(data["table"]);
+  int plot_index = 0;
+  for (const json& s : data.value("sections", json::array())) {
+    const std::string status = s.value("status", "");
+    body += fmt::format("<section class=\"{}\"><h2>{}</h2>\n<div class=\"plots\">\n",
+                        escape(status), escape(s.value("title", "")));
+    for (std::size_t p = 0; p < s.value("plots", json::array()).size(); ++p) {
+      body += fmt::format("<svg class=\"plot\" data-plot=\"{}\" width=\"460\" height=\"300\" "
+                          "viewBox=\"0 0 460 300\" xmlns=\"http://www.w3.org/2000/svg\"></svg>\n",
+                          plot_index++);
+    }
+    body += "</div></section>\n";
+  }
+  return fmt::format(
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n"
+      "<style>{}</style>\n</head>\n<body>\n{}<noscript>The plots need JavaScript.</noscript>\n"
+      "<script type=\"application/json\" id=\"report-data\">{}</script>\n<script>{}</script>\n"
+      "</body>\n</html>\n",
+      escape(data.value("title", "stemsim report")), report_assets::kStyle, body,
+      script_safe(data.dump(-1, ' ', false, json::error_handler_t::replace)),
+      report_assets::kScript);
+}
+
+void write_html_report(const std::filesystem::path& file, const json& data) {
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  write_file_atomically(file, html_report(data));
+}
+
+}  // namespace stemsim
