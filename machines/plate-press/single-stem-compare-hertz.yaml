@@ -43,3 +43,8 @@ simulation:
 output:
   every: 0.002
   vtk: true
+expect:
+  # expected_peak_forces.py: n k d_top^1.5 with d_top + d_bottom = 1.2 mm and the weight on the
+  # bottom plate: 809.63 N (809.80 N at d = Delta / 2). 1 % as for the linear law.
+  - {metric: peak_force.top_plate, value: 809.63, rel_tol: 0.01}
+  - {metric: energy.balance_error, min: 0, max: 0.01}

@@ -43,3 +43,9 @@ simulation:
 output:
   every: 0.002
   vtk: true
+expect:
+  # expected_peak_forces.py: F_top = (n k Delta - W) / 2 = (4.5e5 N/m * 1.2 mm - 0.35 N) / 2
+  # = 269.83 N (no history: the last stroke's depth alone sets it). 1 %: contact damping at
+  # 5 mm/s and the straw's sag are ~0.1 % of it.
+  - {metric: peak_force.top_plate, value: 269.83, rel_tol: 0.01}
+  - {metric: energy.balance_error, min: 0, max: 0.01}

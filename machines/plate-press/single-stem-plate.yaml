@@ -33,3 +33,15 @@ simulation:
 output:
   every: 0.002
   vtk: true
+expect:
+  # Independent values: expected_peak_forces.py (next to this file) from the contact law's own
+  # data and statics. The last stroke closes the gap by Delta = 1.2 mm, deeper than the earlier
+  # cycles, so both plate contacts are on the virgin curve (monotone loading of a flat
+  # contact): F = L f_v(d_top), d_top + d_bottom = Delta, the straw's weight (x100 mass scaling,
+  # 0.35 N) on the bottom plate. On the plateau f_v = f_y + k_p (d - d_y):
+  # 30.36 N (30.53 N = L f_v(Delta / 2) without the weight). 2 %: the plateau is flat (1 mm of
+  # d_top is 20 N/m of f), so 2 % covers how the weight splits the gap, the rounded yield corner
+  # and damping at 5 mm/s; a law off its data by more than that fails.
+  - {metric: peak_force.top_plate, value: 30.36, rel_tol: 0.02}
+  # Conservation of energy: work in = stored + dissipated (ledger, physics.md §5).
+  - {metric: energy.balance_error, min: 0, max: 0.01}

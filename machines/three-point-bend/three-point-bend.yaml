@@ -44,3 +44,8 @@ output:
 expect:
   # 48 E I / L^3 * 1.5 mm = 2554.1 N/m * 0.0015 m = 3.831 N (plus ~0.5 % drag).
   - {metric: peak_force.nose, value: 3.831, rel_tol: 0.05}
+  # The whole force-deflection line against beam theory (beam-theory.csv, written by
+  # beam_reference.py from 48 E I / L^3 alone). Errors relative to the peak 3.83 N: the ramp's
+  # drag (~0.015-0.02 N, 0.5 %) and the contact compliance (0.2 % of the slope) stay under
+  # 1 % everywhere; 1 % RMS / 2 % max leaves room for them and fails a wrong stiffness.
+  - {curve: nose.fz, x: nose.position, reference: beam-theory.csv, rms_tol: 0.01, max_tol: 0.02}
