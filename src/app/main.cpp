@@ -1,4 +1,4 @@
-// stemsim command line (interface.md): run, check, regress, --version.
+// stemsim command line (interface.md): run, check, regress, sweep, fit, --version.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/fit_command.hpp"
+#include "app/sweep_command.hpp"
 #include "core/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -45,6 +46,23 @@ int main(int argc, char** argv) {
                         "Rewrite expected values and reference curves from this run");
   regress_cmd->add_flag("--quiet", regress.quiet, "No per-run progress lines");
 
+  SweepCommand sweep;
+  auto* sweep_cmd = app.add_subcommand("sweep", "Run a scenario over a grid of --set values");
+  sweep_cmd->add_option("scenario", sweep.scenario, "Scenario YAML file")->required();
+  sweep_cmd->add_option("--grid", sweep.grid, "key=v1,v2,... (a --set key path and its values)")
+      ->required()
+      ->take_all();
+  sweep_cmd->add_option("--out", sweep.out_dir, "Output folder: one folder per combination");
+  sweep_cmd->add_option("--jobs", sweep.jobs, "Runs in parallel (default 1)")
+      ->check(CLI::PositiveNumber);
+  sweep_cmd->add_option("--threads", sweep.threads, "Threads per run (default: cores / jobs)")
+      ->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_flag("--list", sweep.list, "Print the combinations, one a line, and exit");
+  sweep_cmd->add_option("--index", sweep.index, "Run only combination K (0-based; job arrays)")
+      ->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_option("--report", sweep.report, "Write a self-contained HTML report");
+  sweep_cmd->add_flag("--quiet", sweep.quiet, "No progress lines");
+
   FitCommand fit;
   auto* fit_cmd = add_fit_subcommand(app, fit);
 
@@ -58,6 +76,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check);
     if (*regress_cmd) return regress_command(regress);
+    if (*sweep_cmd) return sweep_command(sweep);
     if (*fit_cmd) return fit_command(fit);
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());

@@ -30,13 +30,14 @@ std::string table_html(const json& table) {
   std::string out = "<table class=\"results\" id=\"results\">\n<thead><tr>";
   for (const json& c : table.value("columns", json::array())) out += "<th>" + escape(text_of(c)) + "</th>";
   out += "</tr></thead>\n<tbody>\n";
-  for (const json& row : table.value("rows", json::array())) {
+  const json& rows = table.value("rows", json::array());
+  for (const json& row : rows) {
     const std::string status = row.value("status", "");
     out += fmt::format("<tr class=\"result {}\" data-status=\"{}\">", escape(status), escape(status));
     const json& cells = row.value("cells", json::array());
+    const std::size_t status_column = table.value("status_column", cells.size() - 1);
     for (std::size_t i = 0; i < cells.size(); ++i) {
-      const bool last = i + 1 == cells.size();
-      out += last && !status.empty() ? fmt::format("<td class=\"status-{}\">", escape(status)) : "<td>";
+      out += i == status_column && !status.empty() ? fmt::format("<td class=\"status-{}\">", escape(status)) : "<td>";
       out += escape(text_of(cells[i])) + "</td>";
     }
     out += "</tr>\n";

@@ -4,7 +4,8 @@
 //
 // The data is plain JSON:
 //   {"title": "...", "subtitle": "...",
-//    "table": {"columns": ["scenario", ...], "rows": [{"cells": [...], "status": "pass|fail|error|"}]},
+//    "table": {"columns": ["scenario", ...], "rows": [{"cells": [...], "status": "pass|fail|error|"}],
+//              "status_column": k (the cell coloured by status; default the last)},
 //    "sections": [{"title": "...", "status": "pass|fail|error|",
 //                  "plots": [{"title", "x_label", "y_label",
 //                             "series": [{"name", "x": [...], "y": [...], "points": false}]}]}]}
