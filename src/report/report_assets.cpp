@@ -41,8 +41,8 @@ const char* const kScript = R"js(
     if (parent) parent.appendChild(e);
     return e;
   }
-  function fmt(v) {
-    if (v === 0) return '0';
+  function fmt(v, step) {
+    if (v === 0 || (step && Math.abs(v) < 1e-6 * step)) return '0';
     var a = Math.abs(v);
     return (a >= 1e4 || a < 1e-3) ? v.toExponential(2) : String(Number(v.toPrecision(4)));
   }
@@ -51,7 +51,8 @@ const char* const kScript = R"js(
     var err = span / n / step;
     if (err >= 7.5) step *= 10; else if (err >= 3.5) step *= 5; else if (err >= 1.5) step *= 2;
     var out = [];
-    for (var t = Math.ceil(lo / step) * step; t <= hi + 1e-9 * span; t += step) out.push(t);
+    for (var k = Math.ceil(lo / step); k * step <= hi + 1e-9 * span; k++) out.push(k * step);
+    out.step = step;
     return out;
   }
   function draw(svg, plot) {
@@ -72,13 +73,14 @@ const char* const kScript = R"js(
     var pad = 0.04 * (y1 - y0); y0 -= pad; y1 += pad;
     function px(x) { return L + (x - x0) / (x1 - x0) * (W - L - R); }
     function py(y) { return H - B - (y - y0) / (y1 - y0) * (H - T - B); }
-    ticks(x0, x1, 5).forEach(function (t) {
+    var tx = ticks(x0, x1, 5), ty = ticks(y0, y1, 5);
+    tx.forEach(function (t) {
       el('line', {x1: px(t), x2: px(t), y1: T, y2: H - B, 'class': 'grid'}, svg);
-      el('text', {x: px(t), y: H - B + 14, 'text-anchor': 'middle'}, svg, fmt(t));
+      el('text', {x: px(t), y: H - B + 14, 'text-anchor': 'middle'}, svg, fmt(t, tx.step));
     });
-    ticks(y0, y1, 5).forEach(function (t) {
+    ty.forEach(function (t) {
       el('line', {x1: L, x2: W - R, y1: py(t), y2: py(t), 'class': 'grid'}, svg);
-      el('text', {x: L - 4, y: py(t) + 4, 'text-anchor': 'end'}, svg, fmt(t));
+      el('text', {x: L - 4, y: py(t) + 4, 'text-anchor': 'end'}, svg, fmt(t, ty.step));
     });
     el('rect', {x: L, y: T, width: W - L - R, height: H - T - B, fill: 'none', 'class': 'axis'}, svg);
     el('text', {x: (L + W - R) / 2, y: H - 8, 'text-anchor': 'middle'}, svg, plot.x_label || '');
