@@ -7,6 +7,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev
   python3 python3-vtk9 python3-numpy
+  chromium  # headless, for the HTML report tests (tests/app/check_report.py)
 )
 missing=()
 for p in "${packages[@]}"; do

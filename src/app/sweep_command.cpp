@@ -68,10 +68,10 @@ int sweep_command(const SweepCommand& cmd) {
   for (const Combination& c : selected) {
     try {
       name = read_scenario(cmd.scenario, c.overrides()).name;
-    } catch (const InputError& e) {
-      throw InputError(e.file(), e.line(), e.key(),
-                       fmt::format("a valid combination (combination {}: {}): {}", c.index,
-                                   describe(c), e.what()));
+    } catch (const InputError&) {
+      fmt::print(stderr, "sweep: combination {} ({}) is refused, nothing ran:\n", c.index,
+                 describe(c));
+      throw;
     }
   }
   std::vector<Combination> to_run;
