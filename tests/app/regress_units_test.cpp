@@ -1,6 +1,8 @@
 // Units of regress and sweep: in-place YAML edits, golden-curve errors, grid combinations.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "app/golden_curve.hpp"
 #include "app/regress_update.hpp"
 #include "app/sweep_grid.hpp"
@@ -77,6 +79,70 @@ TEST(SweepGrid, CombinationsInOrderNamedByTheirValues) {
   EXPECT_THROW(parse_grid_axis("simulation.duration"), InputError);
   EXPECT_THROW(parse_grid_axis("k=1,,2"), InputError);
   EXPECT_THROW(parse_grid_axis("k=1,1"), InputError);
+}
+
+}  // namespace
+
+// The `expect:` entries as the scenario reader takes them: strict, with file, line and key.
+#include "regress_fixture.hpp"
+#include "scenario/scenario_reader.hpp"
+
+namespace {
+
+std::string refusal(const std::string& expect) {
+  stemsim::test::TempDir dir("expect");
+  const auto file = dir.write("s.yaml", stemsim::test::tiny_cantilever("c", "expect:\n" + expect));
+  try {
+    stemsim::read_scenario(file);
+  } catch (const stemsim::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ExpectReading, KindsAreReadWithTheirKeys) {
+  stemsim::test::TempDir dir("expect");
+  const auto file = dir.write(
+      "s.yaml", stemsim::test::tiny_cantilever(
+                    "c", "expect:\n  - {metric: steps, value: 3, abs_tol: 1}\n"
+                         "  - {metric: steps, max: 9}\n"
+                         "  - {curve: a.fz, x: time, reference: golden/r.csv, max_tol: 0.03}\n"));
+  const stemsim::Scenario s = stemsim::read_scenario(file);
+  ASSERT_EQ(s.expect.size(), 3u);
+  EXPECT_EQ(s.expect[0].kind, stemsim::ExpectSpec::Kind::Value);
+  EXPECT_EQ(s.expect[1].kind, stemsim::ExpectSpec::Kind::Range);
+  EXPECT_FALSE(s.expect[1].min.has_value());
+  EXPECT_EQ(*s.expect[1].max, 9.0);
+  EXPECT_EQ(s.expect[2].kind, stemsim::ExpectSpec::Kind::Curve);
+  EXPECT_EQ(s.expect[2].reference, (dir / "golden/r.csv").lexically_normal().string());
+  EXPECT_EQ(s.expect[2].max_tol, 0.03);
+  EXPECT_FALSE(std::isfinite(s.expect[2].rms_tol));
+}
+
+TEST(ExpectReading, BadEntriesNameTheKeyAndWhatWasExpected) {
+  EXPECT_NE(refusal("  - {metric: steps, value: 1, min: 0}\n").find("expect.0"), std::string::npos);
+  EXPECT_NE(refusal("  - {metric: steps, value: 1, min: 0}\n").find("value"), std::string::npos);
+  EXPECT_NE(refusal("  - {metric: steps, min: 2, max: 1}\n").find("a number >= min (2)"),
+            std::string::npos);
+  EXPECT_NE(refusal("  - {curve: a.fz, x: time, reference: r.csv}\n").find("rms_tol and/or max_tol"),
+            std::string::npos);
+  EXPECT_NE(refusal("  - {curve: a.fz, reference: r.csv, rms_tol: 0.1}\n").find("expect.0.x"),
+            std::string::npos);
+  EXPECT_NE(refusal("  - {curve: a.fz, x: time, reference: r.csv, rms_tol: -1}\n").find("> 0"),
+            std::string::npos);
+}
+
+TEST(RunExpectations, AMissingMetricIsExit2AfterTheOutputsAreWritten) {
+  stemsim::test::TempDir dir("expect");
+  const auto file = dir.write("s.yaml", stemsim::test::tiny_cantilever(
+                                            "c", "expect:\n  - {metric: probes.nope.dz, value: 1}\n"));
+  const auto r = stemsim::test::run_stemsim("run " + file.string() + " --quiet --out " +
+                                            (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("s.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("expect.0.metric"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'probes.nope.dz' (no such metric)"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "summary.json"));
 }
 
 }  // namespace
