@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <map>
 #include <stdexcept>
@@ -60,15 +61,19 @@ int exit_code_of(int status) {
 
 }  // namespace
 
-std::vector<int> run_children(const std::vector<ChildJob>& jobs, int parallel,
-                              const std::function<void(std::size_t, int)>& on_done) {
+std::vector<ChildResult> run_children(
+    const std::vector<ChildJob>& jobs, int parallel,
+    const std::function<void(std::size_t, const ChildResult&)>& on_done) {
+  using Clock = std::chrono::steady_clock;
   const fs::path exe = self_executable();
-  std::vector<int> codes(jobs.size(), -1);
+  std::vector<ChildResult> results(jobs.size());
+  std::vector<Clock::time_point> started(jobs.size());
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
   parallel = std::max(1, parallel);
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+      started[next] = Clock::now();
       running.emplace(spawn(exe, jobs[next]), next);
       ++next;
     }
@@ -82,12 +87,13 @@ std::vector<int> run_children(const std::vector<ChildJob>& jobs, int parallel,
     if (it == running.end()) continue;  // not one of ours
     const std::size_t k = it->second;
     running.erase(it);
-    codes[k] = exit_code_of(status);
+    results[k].exit_code = exit_code_of(status);
+    results[k].seconds = std::chrono::duration<double>(Clock::now() - started[k]).count();
     std::error_code ec;
     fs::rename(temporary_log(jobs[k].log), jobs[k].log, ec);
-    if (on_done) on_done(k, codes[k]);
+    if (on_done) on_done(k, results[k]);
   }
-  return codes;
+  return results;
 }
 
 int threads_per_child(int requested, int jobs) {

@@ -15,10 +15,16 @@ struct ChildJob {
   std::filesystem::path log;      // stdout + stderr of the child
 };
 
-/// Exit codes in job order; a child killed by a signal gives 128 + the signal number.
-/// `on_done(index, code)` is called as each job ends (in completion order).
-std::vector<int> run_children(const std::vector<ChildJob>& jobs, int parallel,
-                              const std::function<void(std::size_t, int)>& on_done = {});
+struct ChildResult {
+  int exit_code = -1;    // a child killed by a signal gives 128 + the signal number
+  double seconds = 0.0;  // wall time from start to end
+};
+
+/// Results in job order. `on_done(index, result)` is called as each job ends (in completion
+/// order).
+std::vector<ChildResult> run_children(
+    const std::vector<ChildJob>& jobs, int parallel,
+    const std::function<void(std::size_t, const ChildResult&)>& on_done = {});
 
 /// Threads for each child when `jobs` run side by side: `requested` if > 0, else the cores
 /// shared out (at least 1).

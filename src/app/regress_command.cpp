@@ -4,7 +4,6 @@
 // table, JUnit file and report are the same for any --jobs.
 #include <fmt/format.h>
 
-#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -137,19 +136,17 @@ int regress_command(const RegressCommand& cmd) {
   }
 
   const int jobs = std::max(1, cmd.jobs);
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<std::chrono::steady_clock::time_point> begun(runs.size(), start);
-  const std::vector<int> codes = run_children(
+  const std::vector<ChildResult> ended = run_children(
       child_jobs(runs, threads_per_child(cmd.threads, jobs)), jobs,
-      [&](std::size_t k, int code) {
-        runs[k].seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      [&](std::size_t k, const ChildResult& c) {
         if (!cmd.quiet) {
-          fmt::print(stderr, "regress: {} finished (exit {})\n", runs[k].scenario.name, code);
+          fmt::print(stderr, "regress: {} finished in {:.1f} s (exit {})\n", runs[k].scenario.name,
+                     c.seconds, c.exit_code);
         }
       });
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    runs[i].run_exit = codes[i];
+    runs[i].run_exit = ended[i].exit_code;
+    runs[i].seconds = ended[i].seconds;
     runs[i].log = read_all(runs[i].out_dir / "run.log");
     check_run(runs[i], cmd.update);
   }

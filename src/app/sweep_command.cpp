@@ -89,9 +89,15 @@ int sweep_command(const SweepCommand& cmd) {
     fs::remove_all(fs::path(cmd.out_dir) / c.folder);  // an unfinished run starts afresh
     child.push_back(job_for(cmd, c, threads_per_child(cmd.threads, jobs)));
   }
-  const std::vector<int> codes = run_children(child, jobs, [&](std::size_t k, int code) {
-    if (!cmd.quiet) fmt::print("sweep: ran {} {} (exit {})\n", to_run[k].index, to_run[k].folder, code);
-  });
+  const std::vector<ChildResult> ended =
+      run_children(child, jobs, [&](std::size_t k, const ChildResult& c) {
+        if (!cmd.quiet) {
+          fmt::print("sweep: ran {} {} in {:.1f} s (exit {})\n", to_run[k].index,
+                     to_run[k].folder, c.seconds, c.exit_code);
+        }
+      });
+  std::vector<int> codes;
+  for (const ChildResult& c : ended) codes.push_back(c.exit_code);
   int exit_code = kExitOk;
   for (std::size_t k = 0; k < codes.size(); ++k) {
     if (codes[k] == kExitUnstable && exit_code == kExitOk) exit_code = kExitUnstable;

@@ -74,11 +74,11 @@ TEST(ThreePointBend, NoseForceSlopeIs48EIOverLCubed) {
   if (!kSanitized) {
     EXPECT_NEAR(measured / analytic, 1.0, 0.05);
     EXPECT_GT(travel, 1.4e-3);
-    // The scenario's own expectation (peak_force.nose) holds, as `stemsim regress` checks.
+    // The scenario's own expectations (peak_force.nose, the beam-theory golden curve) hold,
+    // as `stemsim regress` checks.
     EXPECT_EQ(outcome.exit_code, 0);
-    ASSERT_EQ(outcome.summary["expect"].size(), 1u);
-    EXPECT_TRUE(outcome.summary["expect"][0].value("passed", false))
-        << outcome.summary["expect"][0].dump();
+    ASSERT_EQ(outcome.summary["expect"].size(), 2u);
+    for (const auto& e : outcome.summary["expect"]) EXPECT_TRUE(e.value("passed", false)) << e.dump();
   }
 }
 

@@ -26,7 +26,9 @@ Scenario crush_scenario(double gap_reduction) {
       "materials.wheat.contact.steel.loading.curve.k_d=5.0e7",
       "materials.wheat.contact.wheat.loading.curve.k_d=5.0e7"};
   if (test::kSanitized) overrides.push_back("simulation.mass_scaling=1.0e4");
-  return test::load_scenario("machines/plate-press/single-stem-plate.yaml", overrides);
+  Scenario sc = test::load_scenario("machines/plate-press/single-stem-plate.yaml", overrides);
+  sc.expect.clear();  // the shipped expectations are for the shipped stroke, not this crush
+  return sc;
 }
 
 RunOutcome run(const Scenario& sc, const test::TempDir& out) {
