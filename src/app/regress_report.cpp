@@ -98,10 +98,12 @@ json regress_report_data(const std::vector<RegressRun>& runs) {
       } catch (const std::exception&) {
       }
     }
-    sections.push_back({{"title", fmt::format("{} ({}): {}", run.scenario.name, run.file.string(),
-                                              scenario_status)},
-                        {"status", scenario_status},
-                        {"plots", plots}});
+    json section{{"title", fmt::format("{} ({}): {}", run.scenario.name, run.file.string(),
+                                       scenario_status)},
+                 {"status", scenario_status},
+                 {"plots", plots}};
+    if (!sensors) section["note"] = "No moving machine link: no sensors.csv, no force plot.";
+    sections.push_back(section);
   }
   return json{{"title", "stemsim regress"},
               {"subtitle", fmt::format("{} scenarios, {} expectations: {} passed, {} failed, {} "

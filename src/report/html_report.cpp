@@ -70,8 +70,10 @@ std::string html_report(const json& data) {
   int plot_index = 0;
   for (const json& s : data.value("sections", json::array())) {
     const std::string status = s.value("status", "");
-    body += fmt::format("<section class=\"{}\"><h2>{}</h2>\n<div class=\"plots\">\n",
-                        escape(status), escape(s.value("title", "")));
+    body += fmt::format("<section class=\"{}\"><h2>{}</h2>\n", escape(status),
+                        escape(s.value("title", "")));
+    if (s.contains("note")) body += "<p class=\"note\">" + escape(s.value("note", "")) + "</p>\n";
+    body += "<div class=\"plots\">\n";
     for (std::size_t p = 0; p < s.value("plots", json::array()).size(); ++p) {
       body += fmt::format("<svg class=\"plot\" data-plot=\"{}\" width=\"460\" height=\"300\" "
                           "viewBox=\"0 0 460 300\" xmlns=\"http://www.w3.org/2000/svg\"></svg>\n",

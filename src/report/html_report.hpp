@@ -6,7 +6,7 @@
 //   {"title": "...", "subtitle": "...",
 //    "table": {"columns": ["scenario", ...], "rows": [{"cells": [...], "status": "pass|fail|error|"}],
 //              "status_column": k (the cell coloured by status; default the last)},
-//    "sections": [{"title": "...", "status": "pass|fail|error|",
+//    "sections": [{"title": "...", "status": "pass|fail|error|", "note": "... (optional)",
 //                  "plots": [{"title", "x_label", "y_label",
 //                             "series": [{"name", "x": [...], "y": [...], "points": false}]}]}]}
 // The table is static HTML; the plots are drawn into inline SVG by the embedded script, which
