@@ -5,7 +5,8 @@ add_library(stemsim_fit STATIC
   measurement_csv.cpp
   branches.cpp
   contact_mapping.cpp
-  nelder_mead.cpp
+  least_squares.cpp
+  damage_detection.cpp
   fit_quality.cpp
   virgin_fit.cpp
   law_replay.cpp

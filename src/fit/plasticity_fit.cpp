@@ -8,7 +8,7 @@
 
 #include "contact/plastic_curve_set.hpp"
 #include "fit/law_replay.hpp"
-#include "fit/nelder_mead.hpp"
+#include "fit/least_squares.hpp"
 
 namespace stemsim {
 
@@ -16,9 +16,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMinBranchPoints = 5;
+constexpr double kMinExponent = 0.05, kMaxExponent = 50.0;  // bounds of n_u
 
-double logistic(double u) { return 1.0 / (1.0 + std::exp(-u)); }
-double logit(double p) { return std::log(p / (1.0 - p)); }
 
 }  // namespace
 
@@ -33,25 +32,22 @@ UnloadingShape fit_unloading_shape(const std::vector<double>& d, const std::vect
     }
   if (d_zero < 0.0) d_zero = 0.9 * d[branch.end - 1];
   const double s0 = std::clamp(d_zero / d_max, 0.01, 0.99);
-  auto shape_of = [&](const std::vector<double>& p) {
-    return UnloadingShape{d_max * logistic(p[0]), std::exp(p[1])};
-  };
-  auto cost = [&](const std::vector<double>& p) {
-    const UnloadingShape s = shape_of(p);
-    if (!(s.exponent > 0.05 && s.exponent < 50.0)) return kInf;
-    const double gap = d_max - s.d_p;
-    if (!(gap > 0.0)) return kInf;
-    double sse = 0.0;
+  // Levenberg–Marquardt on r_i = (f_i - f_u(d_i)) / f_max, 0 < d_p < d_max, 0.05 < n < 50.
+  const std::vector<BoundedParameter> params{
+      BoundedParameter::interval(0.0, d_max, s0 * d_max),
+      BoundedParameter::interval(kMinExponent, kMaxExponent, 1.5)};
+  auto residuals = [&](const std::vector<double>& p, std::vector<double>& r) {
+    const double gap = d_max - p[0];
+    if (!(gap > 0.0)) return false;
     for (std::size_t i = branch.begin; i < branch.end; ++i) {
-      const double ratio = std::max(0.0, (d[i] - s.d_p) / gap);
-      const double r = f[i] - f_max * std::pow(std::min(ratio, 1.0), s.exponent);
-      sse += r * r;
+      const double ratio = std::clamp((d[i] - p[0]) / gap, 0.0, 1.0);
+      r[i - branch.begin] = (f[i] - f_max * std::pow(ratio, p[1])) / f_max;
     }
-    return sse / (f_max * f_max);
+    return true;
   };
-  const NelderMeadResult r =
-      nelder_mead(cost, {logit(s0), std::log(1.5)}, NelderMeadOptions{0.3, 1e-12, 2000, 6});
-  return shape_of(r.x);
+  const LeastSquaresResult r =
+      bounded_least_squares(residuals, params, static_cast<int>(branch.end - branch.begin));
+  return UnloadingShape{r.p[0], r.p[1]};
 }
 
 PlasticityFit fit_plasticity(const VirginCurve& virgin, const CurveSpec& curve,
@@ -126,31 +122,30 @@ PlasticityFit fit_plasticity(const VirginCurve& virgin, const CurveSpec& curve,
   double f_scale = 0.0;
   for (const auto i : idx) f_scale = std::max(f_scale, std::abs(f[i]));
   f_scale = std::max(f_scale, 1e-300);
+  // Levenberg–Marquardt (least_squares.hpp) on r_i = (f_i - f(d_i, d_max,i)) / f_scale:
+  // 0 < d_y < the smallest unloading d_max, 0 < lambda_p < 1, 0.05 < n_u < 50.
+  const std::vector<BoundedParameter> params{
+      BoundedParameter::interval(0.0, smallest, std::clamp(d_y, 1e-3 * smallest, 0.99 * smallest)),
+      BoundedParameter::interval(0.0, 1.0, std::clamp(lambda, 1e-3, 0.99)),
+      BoundedParameter::interval(kMinExponent, kMaxExponent, std::clamp(n_u, 0.1, 20.0))};
   auto spec_of = [&](const std::vector<double>& p) {
     PlasticitySpec s;
-    s.elastic_limit = std::exp(p[0]);
-    s.lambda_p = logistic(p[1]);
-    s.unload_exponent = std::exp(p[2]);
+    s.elastic_limit = p[0];
+    s.lambda_p = p[1];
+    s.unload_exponent = p[2];
     return s;
   };
-  auto cost = [&](const std::vector<double>& p) {
-    const PlasticitySpec s = spec_of(p);
-    if (!(s.lambda_p < 1.0) || !(s.unload_exponent > 0.05 && s.unload_exponent < 50.0) ||
-        !std::isfinite(s.elastic_limit))
-      return kInf;
-    const PlasticCurveSet law(virgin, s);
-    double sse = 0.0;
-    for (const auto i : idx) {
-      const double r = f[i] - law.force(d[i], d_max[i]);
-      sse += r * r;
-    }
-    return sse / (f_scale * f_scale * double(idx.size()));
+  auto residuals = [&](const std::vector<double>& p, std::vector<double>& r) {
+    const PlasticCurveSet law(virgin, spec_of(p));
+    for (std::size_t k = 0; k < idx.size(); ++k)
+      r[k] = (f[idx[k]] - law.force(d[idx[k]], d_max[idx[k]])) / f_scale;
+    return true;
   };
-  const std::vector<double> start{std::log(std::max(d_y, 1e-3 * smallest)),
-                                  logit(std::clamp(lambda, 1e-3, 0.99)), std::log(n_u)};
-  const NelderMeadResult r = nelder_mead(cost, start, NelderMeadOptions{0.2, 1e-12, 3000, 6});
-  fit.plasticity = spec_of(r.x);
-  fit.rms = std::sqrt(r.value) * f_scale;
+  const LeastSquaresResult r =
+      bounded_least_squares(residuals, params, static_cast<int>(idx.size()));
+  fit.plasticity = spec_of(r.p);
+  fit.standard_error = spec_of(r.standard_error);
+  fit.rms = std::sqrt(r.sse / double(idx.size())) * f_scale;
   fit.fitted = true;
   return fit;
 }

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "contact/virgin_curve.hpp"
-#include "fit/nelder_mead.hpp"
+#include "fit/least_squares.hpp"
 
 namespace stemsim {
 
@@ -150,41 +150,42 @@ VirginFit fit_virgin_curve(const std::vector<double>& d, const std::vector<doubl
   const double d_y = c.f_y / c.k_e;
   const bool touch_free = densifies || d_end > c.d_touch - 0.2 * (c.d_touch - d_y);
 
-  std::vector<double> x{std::log(c.k_e), std::log(c.f_y), std::log(c.k_p)};
+  // Step 2: Levenberg–Marquardt on r_i = (f_i - f_v(d_i)) / f_end, parameters kept physical
+  // (least_squares.hpp): k_e, f_y, k_p, k_d > 0; 0 < d_touch < D when D is known.
+  std::vector<BoundedParameter> params{BoundedParameter::positive(c.k_e),
+                                       BoundedParameter::positive(c.f_y),
+                                       BoundedParameter::positive(c.k_p)};
   if (touch_free) {
-    x.push_back(std::log(c.d_touch));
-    x.push_back(std::log(c.k_d));
+    params.push_back(D > 0.0 ? BoundedParameter::interval(0.0, D, std::min(c.d_touch, 0.95 * D))
+                             : BoundedParameter::positive(c.d_touch));
+    params.push_back(BoundedParameter::positive(std::max(c.k_d, 1e-3 * c.k_e)));
   }
-  const double scale = 1.0 / (f_end * f_end);
   auto curve_of = [&](const std::vector<double>& p) {
     CurveSpec s = c;
-    s.k_e = std::exp(p[0]);
-    s.f_y = std::exp(p[1]);
-    s.k_p = std::exp(p[2]);
+    s.k_e = p[0];
+    s.f_y = p[1];
+    s.k_p = p[2];
     if (touch_free) {
-      s.d_touch = std::exp(p[3]);
-      s.k_d = std::exp(p[4]);
+      s.d_touch = p[3];
+      s.k_d = p[4];
     }
     return s;
   };
-  auto cost = [&](const std::vector<double>& p) {
+  auto residuals = [&](const std::vector<double>& p, std::vector<double>& r) {
     const CurveSpec s = curve_of(p);
-    if (!std::isfinite(s.k_e) || !std::isfinite(s.f_y) || !std::isfinite(s.k_p) ||
-        !std::isfinite(s.d_touch) || !std::isfinite(s.k_d) || !(s.k_e > 0.0) || !(s.f_y > 0.0) ||
-        !(s.d_touch > 0.0) || (D > 0.0 && s.d_touch >= D))
-      return kInf;
+    if (!(s.d_touch > 0.0) || !(s.f_y > 0.0) || !(s.k_e > 0.0)) return false;
     const VirginCurve curve = VirginCurve::from_curve(s, SourceRef{});
-    double sse = 0.0;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      const double r = f[i] - curve.force(d[i]);
-      sse += r * r;
-    }
-    return sse * scale / double(d.size());
+    for (std::size_t i = 0; i < d.size(); ++i) r[i] = (f[i] - curve.force(d[i])) / f_end;
+    return true;
   };
-  const NelderMeadResult r = nelder_mead(cost, x, NelderMeadOptions{0.1, 1e-12, 4000, 8});
-  fit.curve = curve_of(r.x);
+  const LeastSquaresResult r =
+      bounded_least_squares(residuals, params, static_cast<int>(d.size()));
+  fit.curve = curve_of(r.p);
+  const std::vector<double>& se = r.standard_error;
+  fit.standard_error = CurveSpec{se[0], se[1], se[2], touch_free ? se[3] : 0.0,
+                                 touch_free ? se[4] : 0.0};
   fit.touch_fitted = touch_free;
-  fit.rms = std::sqrt(r.value / scale);
+  fit.rms = std::sqrt(r.sse / double(d.size())) * f_end;
   if (!touch_free)
     fit.notes.push_back(fmt::format(
         "the data do not reach wall contact: d_touch = {} and k_d = {} k_e are {}, not fitted",

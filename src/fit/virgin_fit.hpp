@@ -5,7 +5,9 @@
 //   1. Initial guess: continuous piecewise-linear (hinge) least squares,
 //        f = k_e min(d, d_y) + k_p clamp(d - d_y, 0, d_t - d_y) + k_d max(d - d_t, 0),
 //      linear in the slopes for fixed corners; the corners are found on a grid.
-//   2. Nelder–Mead on the mean squared residual over log(k_e, f_y, k_p[, d_touch, k_d]).
+//   2. Levenberg–Marquardt (least_squares.hpp) on the residuals relative to the largest force,
+//      k_e, f_y, k_p, k_d > 0 and 0 < d_touch < D kept by reparametrisation; standard errors
+//      from the Jacobian at the optimum.
 // d_touch and k_d are fitted only when the data reach the touch corner; otherwise d_touch is
 // (D - 2t)/2 (from --diameter/--wall) or twice the largest deformation measured, and
 // k_d = VirginCurve::kDensificationRatio k_e, and a note says so.
@@ -24,6 +26,7 @@ struct VirginFitOptions {
 struct VirginFit {
   CurveSpec curve;                 // per contact: N/m^2, N/m, m
   bool touch_fitted = false;       // d_touch and k_d come from the data
+  CurveSpec standard_error;        // of each fitted field, same units; 0 = not fitted
   double rms = 0.0;                // N/m, root mean square residual
   std::vector<std::string> notes;  // what was assumed
 };

@@ -4,8 +4,8 @@ if(TARGET stemsim_fit)
   add_executable(fit_tests
     csv_reader_test.cpp
     branches_test.cpp
-    nelder_mead_test.cpp
     fit_recovery_test.cpp
+    independent_recovery_test.cpp
     params_roundtrip_test.cpp
     fit_cli_test.cpp)
   target_link_libraries(fit_tests PRIVATE stemsim_fit stemsim_scenario stemsim_test_support
