@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "app/fit_command.hpp"
 #include "core/input_error.hpp"
+#include "sim/simulation.hpp"
 
 int main(int argc, char** argv) {
   using namespace stemsim;
@@ -54,6 +55,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
+  } catch (const SimulationUnstable& e) {  // `fit --validate` (run keeps its own outputs)
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;

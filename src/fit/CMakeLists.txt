@@ -7,6 +7,8 @@ add_library(stemsim_fit STATIC
   contact_mapping.cpp
   least_squares.cpp
   damage_detection.cpp
+  sample_statistics.cpp
+  samples_report.cpp
   fit_quality.cpp
   virgin_fit.cpp
   law_replay.cpp
