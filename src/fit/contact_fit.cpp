@@ -48,6 +48,7 @@ void virgin_points(const std::vector<Branch>& branches, const std::vector<double
       }
 }
 
+constexpr std::size_t kMinVirginRows = 5;     // for a virgin curve
 constexpr std::size_t kMinDamagedPoints = 10;  // loading points after a crack for a damaged set
 
 /// Damage from the data (contact_fit.hpp): the crack and the damaged set after it.
@@ -125,12 +126,19 @@ ContactFit fit_contact(const Measurement& m, const FitOptions& o) {
 
   std::vector<double> vd, vf;
   virgin_points(intact, d, f, vd, vf);
-  if (vd.size() < 5 || !(*std::max_element(vd.begin(), vd.end()) > 0.0) ||
+  std::size_t rising = vd.empty() ? 0 : 1;  // virgin rows past every earlier displacement
+  for (std::size_t i = 1, top = 0; i < vd.size(); ++i)
+    if (vd[i] > vd[top]) {
+      ++rising;
+      top = i;
+    }
+  if (rising < kMinVirginRows || !(*std::max_element(vd.begin(), vd.end()) > 0.0) ||
       !(*std::max_element(vf.begin(), vf.end()) > 0.0))
     throw InputError(m.file, last_line, m.displacement_column,
-                     "at least 5 virgin loading rows (displacement past every earlier value) "
-                     "with force > 0",
-                     fmt::format("{}", vd.size()));
+                     fmt::format("at least {} rows whose displacement grows past every earlier "
+                                 "value (virgin loading) with force > 0",
+                                 kMinVirginRows),
+                     fmt::format("{}", rising));
 
   const VirginFitOptions section{o.outer_diameter, o.wall_thickness};
   const VirginFit vfit = fit_virgin_curve(vd, vf, section);

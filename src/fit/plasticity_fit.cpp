@@ -57,6 +57,7 @@ PlasticityFit fit_plasticity(const VirginCurve& virgin, const CurveSpec& curve,
   fit.plasticity.elastic_limit = 0.0;
   fit.plasticity.lambda_p = 0.0;
   fit.plasticity.unload_exponent = 1.0;
+  fit.standard_error.unload_exponent = 0.0;  // not fitted until step 3
 
   // Step 1: each unloading branch from a new maximum.
   struct Pair {

@@ -4,9 +4,7 @@
 
 namespace stemsim {
 
-namespace {
-
-void describe(ParameterColumn& c) {
+void describe_column(ParameterColumn& c) {
   const double n = double(c.values.size());
   if (n == 0) return;
   double sum = 0.0;
@@ -24,8 +22,6 @@ void describe(ParameterColumn& c) {
   for (const double v : c.values) positive = positive && v > 0.0;
   c.lognormal = c.fitted && positive && c.sd > 0.0 && c.skewness > kLognormalSkewness;
 }
-
-}  // namespace
 
 std::vector<ParameterColumn> parameter_columns(const std::vector<ContactFit>& fits) {
   std::vector<ParameterColumn> cols{
@@ -55,7 +51,7 @@ std::vector<ParameterColumn> parameter_columns(const std::vector<ContactFit>& fi
     for (const ContactFit& f : fits) c.values.push_back(f.damage.crack_deformation);
     cols.push_back(c);
   }
-  for (ParameterColumn& c : cols) describe(c);
+  for (ParameterColumn& c : cols) describe_column(c);
   return cols;
 }
 

@@ -23,6 +23,9 @@ struct ParameterColumn {
 inline constexpr double kLognormalSkewness = 0.5;
 inline constexpr double kStrongCorrelation = 0.7;
 
+/// Fills mean, sd, skewness and lognormal from `values` and `fitted`.
+void describe_column(ParameterColumn& column);
+
 /// The parameters of the plastic law (curve, plasticity, crack deformation where every sample
 /// found one) across `fits`, with their statistics.
 std::vector<ParameterColumn> parameter_columns(const std::vector<ContactFit>& fits);
