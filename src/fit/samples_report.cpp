@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -50,6 +51,9 @@ std::string samples_table_text(const std::vector<std::string>& names,
   };
   row("mean", [](const ParameterColumn& c) { return fmt::format("{:.6g}", c.mean); });
   row("sd", [](const ParameterColumn& c) { return fmt::format("{:.3g}", c.sd); });
+  row("se mean", [](const ParameterColumn& c) {  // standard error of the mean, sd / sqrt(n)
+    return fmt::format("{:.3g}", c.sd / std::sqrt(double(std::max<std::size_t>(c.values.size(), 1))));
+  });
   row("cv %", [](const ParameterColumn& c) {
     return c.mean != 0.0 ? fmt::format("{:.3g}", 100.0 * c.sd / std::abs(c.mean)) : "-";
   });

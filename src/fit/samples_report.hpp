@@ -14,7 +14,8 @@
 
 namespace stemsim {
 
-/// Rows: every sample (by name), then mean, sd, cv and the distribution chosen.
+/// Rows: every sample (by name), then mean, sd, the standard error of the mean sd / sqrt(n),
+/// cv, skewness and the distribution chosen.
 std::string samples_table_text(const std::vector<std::string>& names,
                                const std::vector<ParameterColumn>& columns);
 
