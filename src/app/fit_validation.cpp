@@ -48,9 +48,11 @@ std::vector<double> table_times(const std::vector<double>& delta, double speed) 
 std::vector<std::string> validation_overrides(const Scenario& base, const ValidationOptions& o,
                                               const fs::path& stroke, double duration) {
   const double sample_length = o.sample_length;
-  if (base.stems.empty() || base.motion.empty())
-    throw InputError(base.file, 0, base.stems.empty() ? "stems" : "motion",
-                     "a plate-press scenario with a stem group and a driven joint");
+  if (base.stems.size() != 1 || base.motion.empty())
+    throw InputError(base.file, 0, base.motion.empty() ? "motion" : "stems",
+                     "a plate-press scenario with one stem group and a driven joint",
+                     fmt::format("{} stem groups, {} motions", base.stems.size(),
+                                 base.motion.size()));
   const StemGroupSpec& g = base.stems.front();
   const Vec3 dir = g.placement.direction.normalized();
   const Vec3 start = g.placement.start + 0.5 * (g.length.nominal() - sample_length) * dir;

@@ -84,9 +84,10 @@ PlasticityFit fit_plasticity(const VirginCurve& virgin, const CurveSpec& curve,
 
   // Step 2: d_p = lambda_p (d_max - d_y) through the pairs.
   const double yield = curve.f_y / curve.k_e;  // m, end of the elastic line
-  double smallest = kInf, n_sum = 0.0, w_sum = 0.0;
+  double smallest = kInf, largest = 0.0, n_sum = 0.0, w_sum = 0.0;
   for (const Pair& p : pairs) {
     smallest = std::min(smallest, p.d_max);
+    largest = std::max(largest, p.d_max);
     n_sum += p.weight * p.exponent;
     w_sum += p.weight;
   }
@@ -124,9 +125,10 @@ PlasticityFit fit_plasticity(const VirginCurve& virgin, const CurveSpec& curve,
   for (const auto i : idx) f_scale = std::max(f_scale, std::abs(f[i]));
   f_scale = std::max(f_scale, 1e-300);
   // Levenberg–Marquardt (least_squares.hpp) on r_i = (f_i - f(d_i, d_max,i)) / f_scale:
-  // 0 < d_y < the smallest unloading d_max, 0 < lambda_p < 1, 0.05 < n_u < 50.
+  // 0 < d_y < the largest unloading d_max (an early branch may unload elastically),
+  // 0 < lambda_p < 1, 0.05 < n_u < 50.
   const std::vector<BoundedParameter> params{
-      BoundedParameter::interval(0.0, smallest, std::clamp(d_y, 1e-3 * smallest, 0.99 * smallest)),
+      BoundedParameter::interval(0.0, largest, std::clamp(d_y, 1e-3 * smallest, 0.99 * smallest)),
       BoundedParameter::interval(0.0, 1.0, std::clamp(lambda, 1e-3, 0.99)),
       BoundedParameter::interval(kMinExponent, kMaxExponent, std::clamp(n_u, 0.1, 20.0))};
   auto spec_of = [&](const std::vector<double>& p) {

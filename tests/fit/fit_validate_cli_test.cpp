@@ -50,9 +50,10 @@ TEST(FitValidate, FitThenValidateReproducesTheCurveWithinThreePercent) {
 TEST(FitValidate, ExitsOneAboveTheTolerance) {
   test::TempDir dir;
   const auto csv = dir.write("stem.csv", test::plate_csv(test::plate_record(test::KnownLaw{}, {})));
-  // The 1 % noise alone exceeds a tolerance of 0.2 %.
+  // The 1 % noise alone exceeds a tolerance of 0.2 % (a faster plate: a shorter run).
   const auto r = run_stemsim("fit " + csv.string() + kGeometry + " --out " +
-                             (dir / "p.yaml").string() + " --validate --tolerance 0.002");
+                             (dir / "p.yaml").string() +
+                             " --validate --tolerance 0.002 --plate-speed 0.02");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr(": FAIL"));
 }

@@ -88,6 +88,21 @@ TEST(FitIndependent, ForceDropGivesTheCrackDeformation) {
   EXPECT_GT(fit.overall.r2, 0.98);
 }
 
+TEST(FitIndependent, AFirstCycleBelowTheElasticLimitKeepsItFree) {
+  // The first unloading starts at d_max = 50 um < elastic_limit = 60 um: no residual
+  // deformation there; elastic_limit is not bounded by that branch's d_max.
+  const KnownLaw k;
+  PlateTestPlan plan;
+  plan.amplitudes_mm = {0.1, 0.5, 0.8, 1.0, 1.2, 1.4};
+  const ContactFit fit = fit_csv(test::plate_csv(test::plate_record(k, plan)), plan.sample_length);
+  ASSERT_TRUE(fit.plasticity_fitted);
+  EXPECT_LT(rel(fit.plasticity.elastic_limit, k.elastic_limit), 0.05)
+      << fit.plasticity.elastic_limit;
+  EXPECT_LT(rel(fit.plasticity.lambda_p, k.lambda_p), 0.05) << fit.plasticity.lambda_p;
+  EXPECT_LT(rel(fit.plasticity.unload_exponent, k.unload_exponent), 0.05)
+      << fit.plasticity.unload_exponent;
+}
+
 TEST(FitIndependent, NoForceDropGivesANote) {
   const KnownLaw k;
   const PlateTestPlan plan;
