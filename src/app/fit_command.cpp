@@ -113,6 +113,8 @@ bool validate_sample(const FitCommand& cmd, const ContactFit& fit, const SampleF
   v.params = fs::absolute(files.params);
   v.work_dir = files.validation_dir;
   v.sample_length = cmd.length;
+  v.outer_diameter = cmd.diameter;
+  v.wall_thickness = cmd.wall;
   v.tolerance = cmd.tolerance;
   v.plate_speed = cmd.plate_speed;
   const ValidationReport report = validate_fit(fit, v);

@@ -44,6 +44,29 @@ std::vector<double> table_times(const std::vector<double>& delta, double speed) 
   return t;
 }
 
+/// D_sample - D_scenario (m): the plates touch the scenario's stem at position 0, so a thicker
+/// sample touches the moving plate that much earlier (fit_validation.hpp).
+double diameter_offset(const Scenario& base, const ValidationOptions& o) {
+  const double scenario_d = base.stems.front().outer_diameter.nominal();
+  return o.outer_diameter > 0.0 ? o.outer_diameter - scenario_d : 0.0;
+}
+
+/// A fitted d_touch the scenario's reader would refuse (d_touch < D of the stem).
+void check_touch_below_diameter(const ContactFit& fit, const Scenario& base,
+                                const ValidationOptions& o) {
+  const double D = o.outer_diameter > 0.0 ? o.outer_diameter
+                                          : base.stems.front().outer_diameter.nominal();
+  double d_touch = fit.curve.d_touch;
+  if (fit.damage.damaged_set) d_touch = std::max(d_touch, fit.damage.curve.d_touch);
+  if (d_touch > D)
+    throw InputError("command line", 0, "--validate",
+                     fmt::format("a fitted d_touch <= the simulated stem's outer diameter D = {} m "
+                                 "(give --diameter/--wall: without them d_touch is a "
+                                 "placeholder, twice the largest deformation)",
+                                 D),
+                     fmt::format("{} m", d_touch));
+}
+
 /// The --set overrides of the header for `base`.
 std::vector<std::string> validation_overrides(const Scenario& base, const ValidationOptions& o,
                                               const fs::path& stroke, double duration) {
@@ -55,7 +78,10 @@ std::vector<std::string> validation_overrides(const Scenario& base, const Valida
                                  base.motion.size()));
   const StemGroupSpec& g = base.stems.front();
   const Vec3 dir = g.placement.direction.normalized();
-  const Vec3 start = g.placement.start + 0.5 * (g.length.nominal() - sample_length) * dir;
+  // Centre kept along the stem; with another diameter the stem still lies on the fixed plate
+  // (the press closes along z).
+  const Vec3 start = g.placement.start + 0.5 * (g.length.nominal() - sample_length) * dir +
+                     0.5 * diameter_offset(base, o) * Vec3::UnitZ();
   std::vector<std::string> s{
       fmt::format("stems.0.length={:.9g}", sample_length),
       "stems.0.count=1",
@@ -65,6 +91,10 @@ std::vector<std::string> validation_overrides(const Scenario& base, const Valida
       fmt::format("simulation.duration={:.9g}", duration),
       "output.vtk=false",
       fmt::format("motion.0.profile={{type: table, file: {}}}", quoted(fs::absolute(stroke)))};
+  if (o.outer_diameter > 0.0) {
+    s.push_back(fmt::format("stems.0.outer_diameter={:.9g}", o.outer_diameter));
+    s.push_back(fmt::format("stems.0.wall_thickness={:.9g}", o.wall_thickness));
+  }
   const auto material = base.materials.find(g.material);
   if (material == base.materials.end())
     throw InputError(base.file, 0, "stems.0.material", "a material of the scenario", g.material);
@@ -124,12 +154,14 @@ ValidationReport validate_fit(const ContactFit& fit, const ValidationOptions& o)
   const std::vector<double> t = table_times(fit.displacement, o.plate_speed);
   fs::create_directories(o.work_dir);
   const fs::path stroke = o.work_dir / "stroke.csv";
+  const Scenario base = read_scenario(o.scenario);
+  if (base.stems.size() == 1) check_touch_below_diameter(fit, base, o);
+  const double offset = base.stems.size() == 1 ? diameter_offset(base, o) : 0.0;  // m
   std::string table = "time (s),position (m)\n";
   for (std::size_t i = 0; i < t.size(); ++i)
-    table += fmt::format("{:.9g},{:.9g}\n", t[i], -fit.displacement[i]);
+    table += fmt::format("{:.9g},{:.9g}\n", t[i], offset - fit.displacement[i]);
   write_file_atomically(stroke, table);
 
-  const Scenario base = read_scenario(o.scenario);
   r.overrides = validation_overrides(base, o, stroke, t.back());
   const Scenario sc = read_scenario(o.scenario, r.overrides);
   BuiltScenario built = build_scenario(sc);

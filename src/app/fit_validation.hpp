@@ -9,8 +9,9 @@
 //   every contact of the stem's material = {params: the fitted file}, keeping the scenario's
 //     damping of that contact (a single stem has no stem–stem contact; its law is replaced
 //     only so its stiffness does not set the time step),
-//   motion.0.profile = a `table` of the measured history: position = -Delta (the joint closes
-//     the gap with a negative position, as the shipped press), time = path / plate_speed,
+//   motion.0.profile = a `table` of the measured history: position = (D - D_scenario) - Delta
+//     (the joint closes the gap with a negative position and, at 0, touches the scenario's
+//     stem, as the shipped press), time = path / plate_speed,
 //   simulation.gravity = 0 (a testing machine tares the sample's weight), simulation.duration
 //     = the end of the table, output.vtk = false.
 // The simulated force is the stems' force on the driven link along its joint axis, sampled at
@@ -29,6 +30,8 @@ struct ValidationOptions {
   std::filesystem::path params;    // the fitted parameter file
   std::filesystem::path work_dir;  // stroke.csv goes here
   double sample_length = 0.0;      // m, L of the test (the stem length simulated)
+  double outer_diameter = 0.0;     // m, D of the sample (0 = keep the scenario's stem)
+  double wall_thickness = 0.0;     // m, t of the sample (with outer_diameter)
   double tolerance = 0.05;         // largest RMS error / peak measured force
   double plate_speed = 0.005;      // m/s of gap change in the simulation
 };

@@ -68,6 +68,32 @@ TEST(FitValidate, MissingScenarioExitsTwo) {
   EXPECT_THAT(r.output, HasSubstr("key '--scenario'"));
 }
 
+TEST(FitValidate, ASampleThickerThanTheScenarioStemIsSimulatedWithItsDiameter) {
+  // D = 4 mm against the scenario's 3.5 mm: the plate starts 0.5 mm higher.
+  test::TempDir dir;
+  const auto csv = dir.write("stem.csv", test::plate_csv(test::plate_record(test::KnownLaw{}, {})));
+  const auto r = run_stemsim("fit " + csv.string() +
+                             " --kind plate --length 0.01 --diameter 0.004 --wall 0.0005 --out " +
+                             (dir / "p.yaml").string() + " --validate --plate-speed 0.01");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_LT(validation_rms_percent(r.output), 3.0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("stems.0.outer_diameter=0.004"));
+  EXPECT_THAT(test::read_text(dir / "p.validate" / "stroke.csv"), HasSubstr("\n0,0.0005\n"));
+}
+
+TEST(FitValidate, APlaceholderTouchAboveTheStemDiameterExitsTwo) {
+  // Without --diameter, d_touch = twice the largest deformation: 3.6 mm > the stem's 3.5 mm.
+  test::TempDir dir;
+  std::string text = "Extension (mm),Load (N)\n";
+  for (int i = 0; i <= 360; ++i) text += fmt::format("{},{}\n", 0.01 * i, 0.05 * i);
+  const auto csv = dir.write("deep.csv", text);
+  const auto r = run_stemsim("fit " + csv.string() + " --kind plate --length 0.01 --out " +
+                             (dir / "p.yaml").string() + " --validate");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("key '--validate': expected a fitted d_touch <= the simulated "
+                                  "stem's outer diameter D = 0.0035 m"));
+}
+
 TEST(FitSamplesCli, TableMeanFileAndDistributions) {
   test::TempDir dir;
   std::string files;
