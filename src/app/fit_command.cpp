@@ -142,7 +142,7 @@ int fit_command(const FitCommand& cmd) {
     throw InputError("command line", 0, "--distributions",
                      "at least 2 measurement files (one per sample)",
                      fmt::format("{}", cmd.measurements.size()));
-  const fs::path scenario = !cmd.validate      ? fs::path()
+  const fs::path scenario = !cmd.validate          ? fs::path()
                             : cmd.scenario.empty() ? default_validation_scenario()
                                                    : fs::path(cmd.scenario);
   if (cmd.validate && !fs::exists(scenario))
@@ -180,9 +180,9 @@ int fit_command(const FitCommand& cmd) {
     for (const SampleFiles& f : files) names.push_back(f.name);
     const std::vector<ParameterColumn> columns = parameter_columns(fits);
     const auto r = correlation_matrix(columns);
-    const std::string report = fmt::format(
-        "{} samples, parameters per contact:\n{}\n{}", fits.size(),
-        samples_table_text(names, columns), correlation_text(columns, r));
+    const std::string report =
+        fmt::format("{} samples, parameters per contact:\n{}\n{}", fits.size(),
+                    samples_table_text(names, columns), correlation_text(columns, r));
     fmt::print("\n{}", report);
     write_file_atomically(out, mean_params_yaml(fits, absolute_files, columns, report));
     fmt::print("wrote {} (mean values)\n", out.string());

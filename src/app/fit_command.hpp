@@ -14,17 +14,17 @@ namespace stemsim {
 
 struct FitCommand {
   std::vector<std::string> measurements;  // CSV files, one sample each
-  std::string kind = "plate";       // plate | stem-stem
-  double length = 0.0;              // m, sample (contact) length
-  double diameter = 0.0;            // m, outer diameter (0 = not given)
-  double wall = 0.0;                // m, wall thickness (0 = not given)
-  std::string out = "params.yaml";  // the plot goes next to it, extension .svg
+  std::string kind = "plate";             // plate | stem-stem
+  double length = 0.0;                    // m, sample (contact) length
+  double diameter = 0.0;                  // m, outer diameter (0 = not given)
+  double wall = 0.0;                      // m, wall thickness (0 = not given)
+  std::string out = "params.yaml";        // the plot goes next to it, extension .svg
   std::string displacement_column, force_column;
-  bool distributions = false;       // several samples: also <out>.distributions.yaml
-  bool validate = false;            // run the fitted law in the simulator
-  std::string scenario;             // for --validate; empty = the shipped plate press
-  double tolerance = 0.05;          // --validate: largest RMS error / peak force
-  double plate_speed = 0.005;       // --validate: m/s of gap change in the simulation
+  bool distributions = false;  // several samples: also <out>.distributions.yaml
+  bool validate = false;       // run the fitted law in the simulator
+  std::string scenario;        // for --validate; empty = the shipped plate press
+  double tolerance = 0.05;     // --validate: largest RMS error / peak force
+  double plate_speed = 0.005;  // --validate: m/s of gap change in the simulation
 };
 
 /// Registers the subcommand and its options on `app`, filling `cmd` when parsed.

@@ -26,7 +26,8 @@ constexpr double kMinRowTime = 1e-6;  // s between table rows where the gap does
 
 std::string quoted(const fs::path& p) {
   std::string s = "\"";
-  for (const char c : p.string()) s += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  for (const char c : p.string())
+    s += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
   return s + "\"";
 }
 
@@ -54,8 +55,8 @@ double diameter_offset(const Scenario& base, const ValidationOptions& o) {
 /// A fitted d_touch the scenario's reader would refuse (d_touch < D of the stem).
 void check_touch_below_diameter(const ContactFit& fit, const Scenario& base,
                                 const ValidationOptions& o) {
-  const double D = o.outer_diameter > 0.0 ? o.outer_diameter
-                                          : base.stems.front().outer_diameter.nominal();
+  const double D =
+      o.outer_diameter > 0.0 ? o.outer_diameter : base.stems.front().outer_diameter.nominal();
   double d_touch = fit.curve.d_touch;
   if (fit.damage.damaged_set) d_touch = std::max(d_touch, fit.damage.curve.d_touch);
   if (d_touch > D)
@@ -72,10 +73,10 @@ std::vector<std::string> validation_overrides(const Scenario& base, const Valida
                                               const fs::path& stroke, double duration) {
   const double sample_length = o.sample_length;
   if (base.stems.size() != 1 || base.motion.empty())
-    throw InputError(base.file, 0, base.motion.empty() ? "motion" : "stems",
-                     "a plate-press scenario with one stem group and a driven joint",
-                     fmt::format("{} stem groups, {} motions", base.stems.size(),
-                                 base.motion.size()));
+    throw InputError(
+        base.file, 0, base.motion.empty() ? "motion" : "stems",
+        "a plate-press scenario with one stem group and a driven joint",
+        fmt::format("{} stem groups, {} motions", base.stems.size(), base.motion.size()));
   const StemGroupSpec& g = base.stems.front();
   const Vec3 dir = g.placement.direction.normalized();
   // Centre kept along the stem; with another diameter the stem still lies on the fixed plate
@@ -86,7 +87,8 @@ std::vector<std::string> validation_overrides(const Scenario& base, const Valida
       fmt::format("stems.0.length={:.9g}", sample_length),
       "stems.0.count=1",
       "stems.0.segments=1",
-      fmt::format("stems.0.placement.start=[{:.9g}, {:.9g}, {:.9g}]", start.x(), start.y(), start.z()),
+      fmt::format("stems.0.placement.start=[{:.9g}, {:.9g}, {:.9g}]", start.x(), start.y(),
+                  start.z()),
       "simulation.gravity=[0, 0, 0]",
       fmt::format("simulation.duration={:.9g}", duration),
       "output.vtk=false",
@@ -126,7 +128,8 @@ DrivenLink driven_link(const Scenario& sc, const Model& m) {
 
 Vec3 joint_axis_world(const Simulation& sim, int joint) {
   const MachineJoint& j = sim.model().machine->description.joints[std::size_t(joint)];
-  const Eigen::Isometry3d world_T_joint = sim.link_poses()[std::size_t(j.parent_link)] * j.parent_T_joint;
+  const Eigen::Isometry3d world_T_joint =
+      sim.link_poses()[std::size_t(j.parent_link)] * j.parent_T_joint;
   return (world_T_joint.linear() * j.axis).normalized();
 }
 
@@ -182,7 +185,8 @@ ValidationReport validate_fit(const ContactFit& fit, const ValidationOptions& o)
     }
     sim.step();
     const double t_now = sim.state().time;
-    const double f_now = sim.link_loads()[driven.link].force.dot(joint_axis_world(sim, driven.joint));
+    const double f_now =
+        sim.link_loads()[driven.link].force.dot(joint_axis_world(sim, driven.joint));
     for (; next < t.size() && t[next] <= t_now; ++next) {
       const double a = t_now > t_prev ? (t[next] - t_prev) / (t_now - t_prev) : 1.0;
       r.simulated_force[next] = f_prev + std::clamp(a, 0.0, 1.0) * (f_now - f_prev);
@@ -245,10 +249,10 @@ std::string validation_summary_text(const ValidationReport& r, double tolerance)
       r.overall.r2);
   for (std::size_t k = 0; k < r.branches.size(); ++k) {
     const BranchQuality& b = r.branches[k];
-    s << fmt::format("  branch {} {:<9}: R^2 = {:.6f}, RMS error {:.3g} % of the peak ({} points)\n",
-                     k + 1, branch_kind_name(b.kind), b.quality.r2,
-                     r.peak_force > 0.0 ? 100.0 * b.quality.rmse / r.peak_force : 0.0,
-                     b.quality.points);
+    s << fmt::format(
+        "  branch {} {:<9}: R^2 = {:.6f}, RMS error {:.3g} % of the peak ({} points)\n", k + 1,
+        branch_kind_name(b.kind), b.quality.r2,
+        r.peak_force > 0.0 ? 100.0 * b.quality.rmse / r.peak_force : 0.0, b.quality.points);
   }
   s << fmt::format("  simulated {:.4g} s in {} steps of {:.3g} s, {:.3g} s wall\n",
                    r.simulated_time, r.steps, r.time_step, r.wall_seconds);

@@ -38,8 +38,7 @@ std::vector<Branch> branches_within(const std::vector<Branch>& all, std::size_t 
 
 /// Virgin points of `branches` as (d, f) lists.
 void virgin_points(const std::vector<Branch>& branches, const std::vector<double>& d,
-                   const std::vector<double>& f, std::vector<double>& vd,
-                   std::vector<double>& vf) {
+                   const std::vector<double>& f, std::vector<double>& vd, std::vector<double>& vf) {
   for (const Branch& b : branches)
     if (b.kind == BranchKind::Virgin)
       for (std::size_t i = b.begin; i < b.end; ++i) {
@@ -48,7 +47,7 @@ void virgin_points(const std::vector<Branch>& branches, const std::vector<double
       }
 }
 
-constexpr std::size_t kMinVirginRows = 5;     // for a virgin curve
+constexpr std::size_t kMinVirginRows = 5;      // for a virgin curve
 constexpr std::size_t kMinDamagedPoints = 10;  // loading points after a crack for a damaged set
 
 /// Damage from the data (contact_fit.hpp): the crack and the damaged set after it.

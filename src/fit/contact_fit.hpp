@@ -28,11 +28,11 @@ struct FitOptions {
 /// Damage seen in the data: a crack and, when enough points follow it, the damaged set.
 struct DamageFit {
   bool found = false;
-  double crack_deformation = 0.0;  // m, per contact: at the force peak before the drop
-  double relative_drop = 0.0;      // (F_peak - F_after) / F_peak
-  bool damaged_set = false;        // curve/plasticity below were fitted
-  bool damaged_plasticity = false; // plasticity from unloading after the crack (else intact's)
-  CurveSpec curve;                 // damaged virgin curve (fitted on d > crack_deformation)
+  double crack_deformation = 0.0;   // m, per contact: at the force peak before the drop
+  double relative_drop = 0.0;       // (F_peak - F_after) / F_peak
+  bool damaged_set = false;         // curve/plasticity below were fitted
+  bool damaged_plasticity = false;  // plasticity from unloading after the crack (else intact's)
+  CurveSpec curve;                  // damaged virgin curve (fitted on d > crack_deformation)
   PlasticitySpec plasticity;
 };
 
@@ -43,15 +43,15 @@ struct BranchQuality {
 };
 
 struct ContactFit {
-  CurveSpec curve;            // per contact
-  PlasticitySpec plasticity;  // elastic_limit m, lambda_p, unload_exponent
+  CurveSpec curve;               // per contact
+  PlasticitySpec plasticity;     // elastic_limit m, lambda_p, unload_exponent
   CurveSpec curve_se;            // standard errors of the fitted fields (0 = not fitted)
   PlasticitySpec plasticity_se;  // standard errors of elastic_limit, lambda_p, unload_exponent
   DamageFit damage;
   bool touch_fitted = false;  // d_touch, k_d from the data (else defaults, see notes)
   bool plasticity_fitted = false;
-  FitQuality virgin;                    // N: virgin points against the fitted virgin curve
-  FitQuality overall;                   // N: every point against the replayed law
+  FitQuality virgin;   // N: virgin points against the fitted virgin curve
+  FitQuality overall;  // N: every point against the replayed law
   // The virgin curve (all virgin points, against the replayed law), then every unloading and
   // reloading branch in recording order.
   std::vector<BranchQuality> branch_quality;

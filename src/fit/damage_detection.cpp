@@ -47,7 +47,8 @@ std::optional<ForceDrop> find_force_drop(const std::vector<double>& x,
       after[j] = force[v[k + 1 + j]];
     }
     const double f_before = median(before), f_after = median(after);
-    if (!(f_before >= o.floor * f_max) || !(f_before - f_after > std::max(o.drop * f_before, kNoiseMultiple * sigma)))
+    if (!(f_before >= o.floor * f_max) ||
+        !(f_before - f_after > std::max(o.drop * f_before, kNoiseMultiple * sigma)))
       continue;
     ForceDrop drop;
     drop.peak = v[k + 1 - m];

@@ -1,11 +1,10 @@
 #include "fit/least_squares.hpp"
 
 #include <Eigen/Dense>
-#include <unsupported/Eigen/NonLinearOptimization>
-#include <unsupported/Eigen/NumericalDiff>
-
 #include <algorithm>
 #include <cmath>
+#include <unsupported/Eigen/NonLinearOptimization>
+#include <unsupported/Eigen/NumericalDiff>
 
 namespace stemsim {
 
@@ -39,8 +38,7 @@ struct Functor {
   using ValueType = Eigen::VectorXd;
   using JacobianType = Eigen::MatrixXd;
 
-  Functor(const ResidualFunction& f, const std::vector<BoundedParameter>& b, int inputs,
-          int values)
+  Functor(const ResidualFunction& f, const std::vector<BoundedParameter>& b, int inputs, int values)
       : residuals(&f), parameters(&b), m(inputs), n(values) {}
   const ResidualFunction* residuals;
   const std::vector<BoundedParameter>* parameters;
@@ -75,7 +73,8 @@ LeastSquaresResult bounded_least_squares(const ResidualFunction& residuals,
   const int n = residual_count;
   Functor f(residuals, parameters, m, n);
   Eigen::VectorXd u(m);
-  for (int k = 0; k < m; ++k) u[k] = to_free(parameters[std::size_t(k)], parameters[std::size_t(k)].start);
+  for (int k = 0; k < m; ++k)
+    u[k] = to_free(parameters[std::size_t(k)], parameters[std::size_t(k)].start);
 
   LeastSquaresResult out;
   if (n >= m && m > 0) {

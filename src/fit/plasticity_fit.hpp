@@ -4,11 +4,13 @@
 //   d_p = lambda_p (d_max - d_y)   (0 while d_max <= d_y = elastic_limit)
 //   f_u(d) = f_v(d_max) ((d - d_p) / (d_max - d_p))^n_u.
 // 1. Each unloading branch from a new maximum d_max gives (d_p, n) by a two-parameter least
-//    squares (Levenberg–Marquardt) of f_u with f_v(d_max) from the virgin curve (d_p: where the force returns to ~0).
+//    squares (Levenberg–Marquardt) of f_u with f_v(d_max) from the virgin curve (d_p: where
+//    the force returns to ~0).
 // 2. A straight line through the (d_max, d_p) pairs gives lambda_p (slope) and d_y (where it
 //    crosses d_p = 0); one branch alone: d_y = f_y / k_e. n_u = point-weighted mean of n.
-// 3. Levenberg–Marquardt (least_squares.hpp) on all unloading and reloading points, replaying the history through
-//    PlasticCurveSet (exactly the simulator's law), refines (d_y, lambda_p, n_u).
+// 3. Levenberg–Marquardt (least_squares.hpp) on all unloading and reloading points, replaying
+//    the history through PlasticCurveSet (exactly the simulator's law), refines
+//    (d_y, lambda_p, n_u); standard errors from the Jacobian at the optimum.
 #include <string>
 #include <vector>
 

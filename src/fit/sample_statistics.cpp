@@ -36,9 +36,9 @@ std::vector<ParameterColumn> parameter_columns(const std::vector<ContactFit>& fi
   };
   bool all_cracked = !fits.empty();
   for (const ContactFit& f : fits) {
-    const double v[] = {f.curve.k_e,     f.curve.f_y,
-                        f.curve.k_p,     f.curve.d_touch,
-                        f.curve.k_d,     f.plasticity.elastic_limit,
+    const double v[] = {f.curve.k_e,           f.curve.f_y,
+                        f.curve.k_p,           f.curve.d_touch,
+                        f.curve.k_d,           f.plasticity.elastic_limit,
                         f.plasticity.lambda_p, f.plasticity.unload_exponent};
     for (std::size_t k = 0; k < cols.size(); ++k) cols[k].values.push_back(v[k]);
     cols[3].fitted = cols[3].fitted && f.touch_fitted;

@@ -11,13 +11,13 @@
 namespace stemsim {
 
 struct ParameterColumn {
-  std::string key;          // dotted key in the contact block: "loading.curve.k_e"
-  std::string name;         // "k_e"
-  std::string unit;         // "N/m^2"
+  std::string key;             // dotted key in the contact block: "loading.curve.k_e"
+  std::string name;            // "k_e"
+  std::string unit;            // "N/m^2"
   std::vector<double> values;  // one per sample
-  bool fitted = true;       // fitted in every sample (false: a default somewhere)
+  bool fitted = true;          // fitted in every sample (false: a default somewhere)
   double mean = 0.0, sd = 0.0, skewness = 0.0;  // sd with n - 1; skewness g1 (0 for n < 3)
-  bool lognormal = false;   // all > 0 and skewness > kLognormalSkewness
+  bool lognormal = false;                       // all > 0 and skewness > kLognormalSkewness
 };
 
 inline constexpr double kLognormalSkewness = 0.5;

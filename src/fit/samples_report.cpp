@@ -52,7 +52,8 @@ std::string samples_table_text(const std::vector<std::string>& names,
   row("mean", [](const ParameterColumn& c) { return fmt::format("{:.6g}", c.mean); });
   row("sd", [](const ParameterColumn& c) { return fmt::format("{:.3g}", c.sd); });
   row("se mean", [](const ParameterColumn& c) {  // standard error of the mean, sd / sqrt(n)
-    return fmt::format("{:.3g}", c.sd / std::sqrt(double(std::max<std::size_t>(c.values.size(), 1))));
+    return fmt::format("{:.3g}",
+                       c.sd / std::sqrt(double(std::max<std::size_t>(c.values.size(), 1))));
   });
   row("cv %", [](const ParameterColumn& c) {
     return c.mean != 0.0 ? fmt::format("{:.3g}", 100.0 * c.sd / std::abs(c.mean)) : "-";
@@ -80,12 +81,12 @@ std::string correlation_text(const std::vector<ParameterColumn>& cols,
     s << "\n";
   }
   const std::vector<CorrelatedPair> pairs = correlated_pairs(cols, r);
-  if (pairs.empty())
-    s << fmt::format("no pair with |r| > {}\n", kStrongCorrelation);
+  if (pairs.empty()) s << fmt::format("no pair with |r| > {}\n", kStrongCorrelation);
   for (const CorrelatedPair& p : pairs)
-    s << fmt::format("correlated: {} and {} (r = {:.3f}): sampling them independently "
-                     "misrepresents the spread of the law\n",
-                     cols[p.a].name, cols[p.b].name, p.r);
+    s << fmt::format(
+        "correlated: {} and {} (r = {:.3f}): sampling them independently "
+        "misrepresents the spread of the law\n",
+        cols[p.a].name, cols[p.b].name, p.r);
   if (!cols.empty() && cols.front().values.size() < 10)
     s << fmt::format("note: {} samples only: r is uncertain (|r| > 0.7 can arise by chance)\n",
                      cols.front().values.size());
@@ -97,9 +98,10 @@ std::string mean_params_yaml(const std::vector<ContactFit>& fits,
                              const std::vector<ParameterColumn>& cols,
                              const std::string& comments) {
   std::ostringstream y;
-  y << fmt::format("# Contact parameters fitted by `stemsim fit` (stemsim {}): the MEAN of {} "
-                   "samples\n",
-                   STEMSIM_VERSION, fits.size());
+  y << fmt::format(
+      "# Contact parameters fitted by `stemsim fit` (stemsim {}): the MEAN of {} "
+      "samples\n",
+      STEMSIM_VERSION, fits.size());
   for (const auto& f : files) y << "#   " << f << "\n";
   y << as_comments(comments);
   CurveSpec c;
@@ -113,7 +115,8 @@ std::string mean_params_yaml(const std::vector<ContactFit>& fits,
   p.lambda_p = column_mean(cols, "plasticity.lambda_p", 0.0);
   p.unload_exponent = column_mean(cols, "plasticity.unload_exponent", 1.0);
   DamageFit damage;
-  damage.found = std::all_of(fits.begin(), fits.end(), [](const ContactFit& f) { return f.damage.found; });
+  damage.found =
+      std::all_of(fits.begin(), fits.end(), [](const ContactFit& f) { return f.damage.found; });
   if (damage.found) {
     damage.crack_deformation = column_mean(cols, "damage.crack_deformation", 0.0);
     damage.damaged_set = std::all_of(fits.begin(), fits.end(),
@@ -139,9 +142,10 @@ std::string mean_params_yaml(const std::vector<ContactFit>& fits,
 std::string distributions_yaml(const std::vector<std::string>& files,
                                const std::vector<ParameterColumn>& cols) {
   std::ostringstream y;
-  y << fmt::format("# Distributions of the contact parameters over {} samples (`stemsim fit "
-                   "--distributions`, stemsim {}):\n",
-                   files.size(), STEMSIM_VERSION);
+  y << fmt::format(
+      "# Distributions of the contact parameters over {} samples (`stemsim fit "
+      "--distributions`, stemsim {}):\n",
+      files.size(), STEMSIM_VERSION);
   for (const auto& f : files) y << "#   " << f << "\n";
   y << "# Each parameter as {dist: normal|lognormal, mean, sd} (the scenario's distribution\n"
        "# syntax; lognormal where every value is positive and the sample skewness > 0.5; sd with\n"

@@ -14,8 +14,8 @@
 namespace stemsim {
 namespace {
 
-using ::testing::HasSubstr;
 using test::run_stemsim;
+using ::testing::HasSubstr;
 
 constexpr const char* kGeometry = " --kind plate --length 0.01 --diameter 0.0035 --wall 0.0005";
 
@@ -51,9 +51,9 @@ TEST(FitValidate, ExitsOneAboveTheTolerance) {
   test::TempDir dir;
   const auto csv = dir.write("stem.csv", test::plate_csv(test::plate_record(test::KnownLaw{}, {})));
   // The 1 % noise alone exceeds a tolerance of 0.2 % (a faster plate: a shorter run).
-  const auto r = run_stemsim("fit " + csv.string() + kGeometry + " --out " +
-                             (dir / "p.yaml").string() +
-                             " --validate --tolerance 0.002 --plate-speed 0.02");
+  const auto r =
+      run_stemsim("fit " + csv.string() + kGeometry + " --out " + (dir / "p.yaml").string() +
+                  " --validate --tolerance 0.002 --plate-speed 0.02");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr(": FAIL"));
 }
@@ -61,9 +61,9 @@ TEST(FitValidate, ExitsOneAboveTheTolerance) {
 TEST(FitValidate, MissingScenarioExitsTwo) {
   test::TempDir dir;
   const auto csv = dir.write("stem.csv", test::plate_csv(test::plate_record(test::KnownLaw{}, {})));
-  const auto r = run_stemsim("fit " + csv.string() + kGeometry + " --out " +
-                             (dir / "p.yaml").string() + " --validate --scenario " +
-                             (dir / "none.yaml").string());
+  const auto r =
+      run_stemsim("fit " + csv.string() + kGeometry + " --out " + (dir / "p.yaml").string() +
+                  " --validate --scenario " + (dir / "none.yaml").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("key '--scenario'"));
 }
@@ -102,12 +102,13 @@ TEST(FitSamplesCli, TableMeanFileAndDistributions) {
     k.k_e *= 1.0 + 0.1 * (i - 1);
     test::PlateTestPlan plan;
     plan.seed = 77 + std::uint64_t(i);
-    files += " " + dir.write(fmt::format("s{}.csv", i), test::plate_csv(test::plate_record(k, plan)))
-                       .string();
+    files +=
+        " " +
+        dir.write(fmt::format("s{}.csv", i), test::plate_csv(test::plate_record(k, plan))).string();
   }
   const auto out = dir / "fit" / "params.yaml";
-  const auto r = run_stemsim("fit" + files + kGeometry + " --out " + out.string() +
-                             " --distributions");
+  const auto r =
+      run_stemsim("fit" + files + kGeometry + " --out " + out.string() + " --distributions");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("3 samples, parameters per contact:"));
   EXPECT_THAT(r.output, HasSubstr("\ns0 "));

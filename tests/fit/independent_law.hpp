@@ -20,7 +20,7 @@ namespace stemsim::test {
 
 struct KnownLaw {
   double k_e = 9.0e6, f_y = 600.0, k_p = 4.0e5, d_touch = 5.0e-4, k_d = 5.0e6;  // N/m^2, N/m, m
-  double elastic_limit = 6.0e-5, lambda_p = 0.6, unload_exponent = 2.0;       // m, -, -
+  double elastic_limit = 6.0e-5, lambda_p = 0.6, unload_exponent = 2.0;         // m, -, -
   // Damage (optional): past d_crack the virgin force is multiplied by `damaged_factor`.
   double d_crack = 0.0, damaged_factor = 1.0;
 };
@@ -61,12 +61,12 @@ struct PlateRecord {
 };
 
 struct PlateTestPlan {
-  double sample_length = 0.01;           // m
+  double sample_length = 0.01;                                 // m
   std::vector<double> amplitudes_mm{0.5, 0.8, 1.0, 1.2, 1.4};  // peak gap reductions, mm
-  double step_mm = 0.004;                // gap reduction between rows, mm
-  double noise = 0.01;                   // Gaussian force noise, sd as a fraction of the peak
+  double step_mm = 0.004;                                      // gap reduction between rows, mm
+  double noise = 0.01;  // Gaussian force noise, sd as a fraction of the peak
   std::uint64_t seed = 12345;
-  double velocity_mm_s = 0.1;            // crosshead, for the time column
+  double velocity_mm_s = 0.1;  // crosshead, for the time column
 };
 
 /// Load to each amplitude and back to zero gap reduction; F = f(Delta / 2, d_max) L + noise.
@@ -74,7 +74,7 @@ inline PlateRecord plate_record(const KnownLaw& k, const PlateTestPlan& plan) {
   PlateRecord r;
   double d_max = 0.0, peak = 0.0;
   auto add = [&](double gap_mm) {
-    const double d = 0.5 * gap_mm * 1e-3;  // per contact: Delta = 2 d
+    const double d = 0.5 * gap_mm * 1e-3;                                // per contact: Delta = 2 d
     r.force_N.push_back(known_force(k, d, d_max) * plan.sample_length);  // F = f L
     d_max = std::max(d_max, d);
     r.time_s.push_back(double(r.gap_m.size()) * plan.step_mm / plan.velocity_mm_s);
@@ -92,7 +92,8 @@ inline PlateRecord plate_record(const KnownLaw& k, const PlateTestPlan& plan) {
     return (double(state >> 11) + 0.5) / double(1ULL << 53);
   };
   for (double& f : r.force_N) {
-    const double g = std::sqrt(-2.0 * std::log(uniform())) * std::cos(6.283185307179586 * uniform());
+    const double g =
+        std::sqrt(-2.0 * std::log(uniform())) * std::cos(6.283185307179586 * uniform());
     f += plan.noise * peak * g;
   }
   return r;

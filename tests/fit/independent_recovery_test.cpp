@@ -60,8 +60,8 @@ TEST(FitIndependent, MillimetresAndMetresGiveTheSameParameters) {
   const PlateTestPlan plan;
   const test::PlateRecord r = test::plate_record(k, plan);
   const ContactFit mm = fit_csv(test::plate_csv(r, "Extension (mm)", 1e-3), plan.sample_length);
-  const ContactFit m = fit_csv(test::plate_csv(r, "Displacement (m)", 1.0, "Force [kN]", 1e3),
-                               plan.sample_length);
+  const ContactFit m =
+      fit_csv(test::plate_csv(r, "Displacement (m)", 1.0, "Force [kN]", 1e3), plan.sample_length);
   EXPECT_NEAR(m.curve.k_e / mm.curve.k_e, 1.0, 1e-6);
   EXPECT_NEAR(m.curve.f_y / mm.curve.f_y, 1.0, 1e-6);
   EXPECT_NEAR(m.curve.k_p / mm.curve.k_p, 1.0, 1e-6);

@@ -23,10 +23,10 @@ struct Spread {
 
 // 20 % spread; k_e, f_y and k_d rise together, lambda_p falls against them.
 const Spread kSpreads[] = {
-    {"k_e", 9.0e6, 1.8e6, {-1, 0, 1}},       {"f_y", 600.0, 120.0, {-1, 0, 1}},
-    {"k_p", 4.0e5, 0.8e5, {1, -1, 0}},       {"d_touch", 5.0e-4, 0.5e-4, {0, 1, -1}},
-    {"k_d", 5.0e6, 1.0e6, {-1, 0, 1}},       {"elastic_limit", 6.0e-5, 1.2e-5, {1, 0, -1}},
-    {"lambda_p", 0.6, 0.1, {1, 0, -1}},      {"unload_exponent", 2.0, 0.4, {0, -1, 1}},
+    {"k_e", 9.0e6, 1.8e6, {-1, 0, 1}},  {"f_y", 600.0, 120.0, {-1, 0, 1}},
+    {"k_p", 4.0e5, 0.8e5, {1, -1, 0}},  {"d_touch", 5.0e-4, 0.5e-4, {0, 1, -1}},
+    {"k_d", 5.0e6, 1.0e6, {-1, 0, 1}},  {"elastic_limit", 6.0e-5, 1.2e-5, {1, 0, -1}},
+    {"lambda_p", 0.6, 0.1, {1, 0, -1}}, {"unload_exponent", 2.0, 0.4, {0, -1, 1}},
 };
 
 KnownLaw sample_law(int i) {
