@@ -5,7 +5,9 @@
 //   stems.0.length = L (the sample length), stems.0.count = 1, stems.0.segments = 1 (a straight
 //     stem between flat plates has one deformation along its axis: one segment gives the same
 //     plate force as many, without the axial joint springs that limit the time step),
-//     stems.0.placement.start moved so the stem keeps its centre,
+//     stems.0.placement.start moved so the stem keeps its centre; with the sample's D and t
+//     (--diameter/--wall) stems.0.outer_diameter/wall_thickness too, the stem moved up by
+//     (D - D_scenario)/2 along z so it still lies on the fixed plate,
 //   every contact of the stem's material = {params: the fitted file}, keeping the scenario's
 //     damping of that contact (a single stem has no stem–stem contact; its law is replaced
 //     only so its stiffness does not set the time step),
@@ -13,7 +15,8 @@
 //     (the joint closes the gap with a negative position and, at 0, touches the scenario's
 //     stem, as the shipped press), time = path / plate_speed,
 //   simulation.gravity = 0 (a testing machine tares the sample's weight), simulation.duration
-//     = the end of the table, output.vtk = false.
+//     = the end of the table, output.vtk = false. Mass scaling and time step stay the
+//     scenario's (shipped: mass_scaling 100, time_step auto; quasi-static at 5 mm/s).
 // The simulated force is the stems' force on the driven link along its joint axis, sampled at
 // each measured point's time (linear between steps).
 #include <filesystem>
