@@ -9,6 +9,7 @@
 #include "app/fit_command.hpp"
 #include "app/sweep_command.hpp"
 #include "core/input_error.hpp"
+#include "sim/simulation.hpp"
 
 int main(int argc, char** argv) {
   using namespace stemsim;
@@ -81,6 +82,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
+  } catch (const SimulationUnstable& e) {  // `fit --validate` (run keeps its own outputs)
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
