@@ -89,8 +89,9 @@ OwnNarrowphaseTiming time_own_narrowphase(const Model& model, const State& state
     partner.angular_velocity = state.angular_velocity[p.b];
     partner.mass = model.segments.mass[p.b];
     history.clear();
+    Vec3 spring = Vec3::Zero();  // a contact without friction history (its first step)
     evaluate_contact(model, state, p.a, partner, stem_pair_laws(model, matrix, p.a, p.b), q, dt,
-                     result, history);
+                     &spring, result, history);
     return result.active;
   };
   auto mesh_pair = [&](const SegmentLinkPair& p, bool with_law) {
@@ -109,8 +110,9 @@ OwnNarrowphaseTiming time_own_narrowphase(const Model& model, const State& state
     partner.velocity = frame.velocity[p.link];
     partner.angular_velocity = frame.spin[p.link];
     history.clear();
+    Vec3 spring = Vec3::Zero();
     evaluate_contact(model, state, p.segment, partner, link_laws(model, matrix, p.segment, p.link),
-                     q, dt, result, history);
+                     q, dt, &spring, result, history);
     return result.active;
   };
 

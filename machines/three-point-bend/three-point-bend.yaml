@@ -20,8 +20,11 @@ materials:
     contact:
       steel: {model: linear, k: 2.0e6, damping: {restitution: 0.5}}   # N/m, seed Eq. (1)
     # A straw on three convex edges is in unstable equilibrium along x (each contact normal
-    # tilts away as the straw shifts); friction holds it, as in a real rig.
-    friction: {steel: 0.3}
+    # tilts away as the straw shifts); friction holds it, as in a real rig. Werner-Haff
+    # (viscous-limited, no static part): it centres the straw without the static restraint of
+    # the straw's ends sliding inwards on the supports, whose friction moment (mu N R, ~1.3 % of
+    # F L / 4 here) beam theory's free rollers leave out.
+    friction: {steel: {mu: 0.3, model: werner_haff}}
 stems:
   # 21 segments of 5 mm: the nose (x = 0) and the supports (x = -+0.04) are at segment centres.
   - material: wheat

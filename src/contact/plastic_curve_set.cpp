@@ -54,7 +54,7 @@ PlasticCurveSet::PlasticCurveSet(VirginCurve virgin, const PlasticitySpec& p,
   table_end_slope_ = std::clamp(residual_table_->end_slope(), 0.0, 1.0);
 }
 
-double PlasticCurveSet::residual(double d_max) const {
+double PlasticCurveSet::rule_residual(double d_max) const {
   double d_p = 0.0;
   if (residual_table_) {
     const PiecewiseCubic& t = *residual_table_;
@@ -66,6 +66,37 @@ double PlasticCurveSet::residual(double d_max) const {
     d_p = lambda_p_ * (d_max - elastic_limit_);
   }
   return std::clamp(d_p, 0.0, std::max(d_max, 0.0));
+}
+
+double PlasticCurveSet::residual(double d_max) const {
+  const double d_p = rule_residual(d_max);
+  if (!(d_max > floor_onset_)) return d_p;
+  // W(d_max) = max(W_rule(d_max), running maximum of the samples below it); then the branch
+  // stores S = E_v - W = f_v (d_max - d_p) / (n_u + 1), so d_p = d_max - (n_u + 1) S / f_v.
+  const double f = virgin_.force(d_max), e = virgin_.energy(d_max);
+  if (!(f > 0.0)) return d_p;
+  const double w_rule = e - f * (d_max - d_p) / (n_u_ + 1.0);
+  const auto i = std::min(work_floor_.size() - 1, static_cast<std::size_t>(d_max / floor_step_));
+  const double w = std::max(w_rule, work_floor_[i]);
+  if (w <= w_rule) return d_p;
+  const double gap = (n_u_ + 1.0) * std::max(0.0, e - w) / f;
+  return std::clamp(d_max - gap, d_p, d_max);
+}
+
+void PlasticCurveSet::keep_dissipative(double d_limit) {
+  if (residual_table_ || !(d_limit > 0.0)) return;
+  constexpr int kSamples = 4000;
+  work_floor_.assign(kSamples + 1, 0.0);
+  floor_step_ = d_limit / kSamples;
+  double running = 0.0;
+  for (int i = 1; i <= kSamples; ++i) {
+    const double d = i * floor_step_;
+    const double w = virgin_.energy(d) - virgin_.force(d) * (d - rule_residual(d)) / (n_u_ + 1.0);
+    if (w < running && !std::isfinite(floor_onset_)) floor_onset_ = (i - 1) * floor_step_;
+    running = std::max(running, w);
+    work_floor_[i] = running;
+  }
+  if (!std::isfinite(floor_onset_)) work_floor_.clear();
 }
 
 double PlasticCurveSet::slope(double d, double d_max) const {

@@ -4,7 +4,9 @@
 //   f_u(d) = f_v(d_max) ((d - d_p) / (d_max - d_p))^n_u,  0 for d <= d_p.
 // All per contact: d, d_max, d_p in m, forces in N/m, energies in J/m.
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <vector>
 
 #include "contact/piecewise_cubic.hpp"
 #include "contact/virgin_curve.hpp"
@@ -22,8 +24,17 @@ class PlasticCurveSet {
   PlasticCurveSet(VirginCurve virgin, const PlasticitySpec& plasticity,
                   const SourceRef& fallback = {});
 
+  /// Makes the parametric rule dissipative on (0, d_limit] (d_limit: the largest deformation
+  /// a contact can reach, e.g. the stem's diameter): where d_p = lambda_p (d_max - d_y) would
+  /// let the unloading branch store more than the loading put in, so that the plastic work
+  /// W(d_max) = E_v(d_max) - S(d_max) (S: the branch's stored energy at d_max) would fall as
+  /// d_max grows (the virgin curve stiffening past d_touch), d_p is raised to the smallest value
+  /// that keeps W(d_max) = max over d <= d_max of W_rule(d): continuous in d_max, W >= 0 and
+  /// never decreasing. No effect with a measured d_p table (that is warned about instead).
+  void keep_dissipative(double d_limit);
+
   /// Residual deformation d_p(d_max), m. Parametric: 0 for d_max <= d_y, then
-  /// lambda_p (d_max - d_y). Table: monotone PCHIP through (d_max_i, d_p_i); below the first
+  /// lambda_p (d_max - d_y), raised where keep_dissipative() says so. Table: monotone PCHIP through (d_max_i, d_p_i); below the first
   /// point 0 up to the elastic limit, then a straight line to the first point; past the last
   /// point linear with the end slope clamped to [0, 1] (so d_p < d_max stays true). Always
   /// clamped to [0, d_max].
@@ -117,6 +128,12 @@ class PlasticCurveSet {
   double lambda_p_ = 0.0;                         // d_p / (d_max - d_y)
   double n_u_ = 1.0;                              // unloading exponent
   std::optional<PiecewiseCubic> residual_table_;  // d_p(d_max) when measured
+  // keep_dissipative(): running maximum of the rule's plastic work at d_max = i * floor_step_
+  // (J/m), used past floor_onset_ (m, the first sample where it decreases; +inf if none).
+  std::vector<double> work_floor_;
+  double floor_step_ = 0.0;
+  double floor_onset_ = std::numeric_limits<double>::infinity();
+  double rule_residual(double d_max) const;
   double table_end_slope_ = 0.0;                  // past the last table point, in [0, 1]
 };
 

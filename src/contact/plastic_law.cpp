@@ -23,7 +23,10 @@ PlasticCurveSet make_plastic_curve_set(const PlasticSetSpec& set, const StemSect
   const SourceRef loading_ref = block_ref(set.loading.source, where, "loading");
   const SourceRef plasticity_ref = block_ref(set.plasticity.source, where, "plasticity");
   VirginCurve virgin = VirginCurve::from_loading(set.loading, section, material, loading_ref);
-  return PlasticCurveSet(std::move(virgin), set.plasticity, plasticity_ref);
+  PlasticCurveSet curves(std::move(virgin), set.plasticity, plasticity_ref);
+  // A contact deforms at most by the stem's diameter (both walls flat).
+  curves.keep_dissipative(section.outer_diameter);
+  return curves;
 }
 
 PlasticLaw::PlasticLaw(const ContactSpec& spec, const StemSection& section,

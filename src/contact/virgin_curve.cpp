@@ -1,5 +1,7 @@
 #include "contact/virgin_curve.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -186,6 +188,11 @@ VirginCurve VirginCurve::from_loading(const LoadingSpec& loading, const StemSect
     case LoadingSpec::Form::Curve: {
       CurveSpec c = loading.curve;
       check_touch(c.d_touch);
+      // The walls of *this* stem touch at (D - 2t) / 2: a law file written for a thicker stem
+      // densifies there, not at its own d_touch (physics.md §2, issue 10 "nothing goes through
+      // steel").
+      if (c.d_touch > 0.0 && D > 0.0 && t > 0.0 && t <= 0.5 * D)
+        c.d_touch = std::min(c.d_touch, 0.5 * (D - 2.0 * t));
       if (c.d_touch == 0.0) {
         if (!(D > 0.0 && t > 0.0 && t <= 0.5 * D))
           refuse(curve_ref, "d_touch", "a value > 0 (no stem section to derive (D - 2t)/2 from)",

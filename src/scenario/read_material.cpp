@@ -24,17 +24,25 @@ void check_partner(const std::string& partner, const YamlValue& value, const Rea
       fmt::format("'{}'", partner));
 }
 
-/// `mu` or `{mu, gamma_t}` (physics.md §3, Werner–Haff).
+/// `mu` (Coulomb with a tangential spring) or `{mu, model: spring | werner_haff, gamma_t,
+/// stiffness_ratio}` (physics.md §3); a `gamma_t` without a model means Werner–Haff.
 FrictionSpec read_friction(const YamlValue& value) {
   FrictionSpec f;
+  f.source = {value.file(), value.line(), value.key()};
   if (!value.is_map()) {
     f.mu = value.number(Range::non_negative());
     return f;
   }
   const YamlMap m = value.map();
-  m.keys({"mu", "gamma_t"});
+  m.keys({"mu", "model", "gamma_t", "stiffness_ratio"});
   f.mu = m.number("mu", Range::non_negative());
   f.gamma_t = m.number_or("gamma_t", Range::non_negative(), 0.0);
+  f.model = m.optional("gamma_t") ? FrictionSpec::Model::WernerHaff : FrictionSpec::Model::Spring;
+  if (const auto model = m.optional("model")) {
+    const std::string name = model->choice({"spring", "werner_haff"});
+    f.model = name == "spring" ? FrictionSpec::Model::Spring : FrictionSpec::Model::WernerHaff;
+  }
+  f.stiffness_ratio = m.number_or("stiffness_ratio", Range::positive(), f.stiffness_ratio);
   return f;
 }
 

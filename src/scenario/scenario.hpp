@@ -101,8 +101,12 @@ struct ContactSpec {
 };
 
 struct FrictionSpec {
+  enum class Model { Spring, WernerHaff };
+  Model model = Model::Spring;  // Cundall–Strack spring with Coulomb cap (static friction)
   double mu = 0.0;       // Coulomb coefficient
   double gamma_t = 0.0;  // Werner–Haff viscous coefficient, N s/m (0 = automatic)
+  double stiffness_ratio = 2.0 / 7.0;  // spring: k_t / k_n (tangent normal stiffness)
+  SourceRef source;      // the entry, for pair-symmetry messages
 };
 
 struct MaterialSpec {
@@ -204,7 +208,8 @@ struct SimulationSpec {
   Vec3 gravity = Vec3::Zero();  // m/s^2
   double global_damping = 0.0;  // 1/s
   std::uint64_t seed = 1;
-  int history_stations = 4;     // plastic history points per segment
+  int history_stations = 0;     // plastic history nodes per segment; 0 = automatic
+                                // (spacing at most a quarter of the radius, >= 4)
 };
 
 /// A point on a stem whose position and displacement the summary reports

@@ -10,16 +10,8 @@ namespace stemsim {
 
 namespace {
 
-// Gauss–Legendre on [-1, 1].
-constexpr std::array<double, 3> kGauss3Node = {-0.7745966692414834, 0.0, 0.7745966692414834};
-constexpr std::array<double, 3> kGauss3Weight = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+// Gauss–Legendre on [-1, 1], 2 points (exact for cubics).
 constexpr std::array<double, 2> kGauss2Node = {-0.5773502691896258, 0.5773502691896258};
-
-int station_at(const Model& model, int segment, double s_over_length) {
-  const int k = model.stations_per_segment;
-  const int local = std::clamp(static_cast<int>(s_over_length * k), 0, k - 1);
-  return segment * k + local;
-}
 
 /// Intersection of [lo, hi] with {s : A s^2 + 2 B s + C < 0}; false if empty.
 bool clip_quadratic(double A, double B, double C, double& lo, double& hi) {
@@ -37,6 +29,176 @@ bool clip_quadratic(double A, double B, double C, double& lo, double& hi) {
   lo = std::max(lo, (-B - sq) / A);
   hi = std::min(hi, (-B + sq) / A);
   return lo < hi;
+}
+
+/// min over s in [lo, hi] of A s^2 + 2 B s + C (A >= 0).
+double quadratic_min(double A, double B, double C, double lo, double hi) {
+  auto value = [&](double s) { return (A * s + 2.0 * B) * s + C; };
+  double best = std::min(value(lo), value(hi));
+  if (A > 1e-18) {
+    const double s = -B / A;
+    if (s > lo && s < hi) best = std::min(best, value(s));
+  }
+  return best;
+}
+
+bool is_first_of_stem(const Model& model, int segment) {
+  return model.segments.index_in_stem[segment] == 0;
+}
+bool is_last_of_stem(const Model& model, int segment) {
+  return model.segments.index_in_stem[segment] ==
+         model.stems[model.segments.stem[segment]].segment_count - 1;
+}
+
+/// The pieces of [lo, hi] between the history nodes of `segment` (and lo, hi), each with its
+/// 2-point Gauss nodes: calls emit(s, weight) in increasing s.
+template <class Emit>
+void for_each_gauss_point(const Model& model, int segment, double lo, double hi, Emit&& emit) {
+  const int k = model.stations_per_segment;
+  const double spacing = 2.0 * model.segments.half_length[segment] / k;  // m between nodes
+  // Node j sits at (j + 1/2) spacing; the first node above lo:
+  int j = static_cast<int>(std::floor(lo / spacing - 0.5)) + 1;
+  double a = lo;
+  while (a < hi) {
+    double b = hi;
+    if (j < k) b = std::min(hi, (j + 0.5) * spacing);
+    if (b <= a) {  // node at (or before) a
+      ++j;
+      continue;
+    }
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    for (const double node : kGauss2Node) emit(mid + half * node, half);
+    a = b;
+    ++j;
+  }
+}
+
+/// The node just below lo and just above hi (local indices, may lie in a neighbour segment),
+/// with the signed overlap `overlap_at(s)` there (negative past a contact edge), so that every
+/// point of the run lies between written nodes.
+template <class OverlapAt>
+void mark_outside_nodes(const Model& model, AxisRun& run, OverlapAt&& overlap_at) {
+  const int k = model.stations_per_segment;
+  const double spacing = 2.0 * model.segments.half_length[run.segment] / k;
+  {
+    const int j = static_cast<int>(std::ceil(run.lo / spacing - 0.5)) - 1;
+    const double s = (j + 0.5) * spacing;
+    run.lo_out_node = s < run.lo ? node_station(model, run.segment, j) : -1;
+    if (run.lo_out_node >= 0) run.lo_out_overlap = overlap_at(s);
+  }
+  {
+    const int j = static_cast<int>(std::floor(run.hi / spacing - 0.5)) + 1;
+    const double s = (j + 0.5) * spacing;
+    run.hi_out_node = s > run.hi ? node_station(model, run.segment, j) : -1;
+    if (run.hi_out_node >= 0) run.hi_out_overlap = overlap_at(s);
+  }
+}
+
+/// One stem-pair run: along x's axis against partner y (see the header). side 0: x = a.
+void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int x, int y, int side,
+                   AxisQuadrature& q) {
+  const SegmentAxis& X = axes[x];
+  const SegmentAxis& Y = axes[y];
+  const double reach = model.segments.radius[x] + model.segments.radius[y];  // m
+  const Vec3 r0 = X.start - Y.start;
+  const double wu = X.direction.dot(Y.direction);
+  const double t0 = r0.dot(Y.direction);
+  const Vec3 r_perp = r0 - t0 * Y.direction;
+  const Vec3 w_perp = X.direction - wu * Y.direction;
+  const double A2 = w_perp.squaredNorm(), B2 = r_perp.dot(w_perp);
+  const double C2 = r_perp.squaredNorm() - reach * reach;
+
+  struct Region {
+    double lo, hi;
+  };
+  std::array<Region, 3> regions;
+  int region_count = 0;
+  // s where the foot t(s) = t0 + s wu on y's line lies before 0, within [0, l_y], past l_y.
+  double s_enter = -1e300, s_leave = 1e300;  // the side interval (before clipping to [0, l_x])
+  bool side_possible = true;
+  if (std::abs(wu) > 1e-15) {
+    s_enter = -t0 / wu;
+    s_leave = (Y.length - t0) / wu;
+    if (s_enter > s_leave) std::swap(s_enter, s_leave);
+  } else if (t0 < 0.0 || t0 > Y.length) {
+    side_possible = false;
+  }
+  if (side_possible) {
+    double lo = std::max(0.0, s_enter), hi = std::min(X.length, s_leave);
+    // A sliver (parallel segments whose feet only meet at a shared end, up to rounding) is no
+    // contact: its points would have ~0 weight but still write the full overlap into history.
+    if (hi - lo > 1e-9 * X.length && clip_quadratic(A2, B2, C2, lo, hi)) {
+      regions[region_count++] = {lo, hi};
+      q.deepest = std::max(q.deepest, reach - std::sqrt(std::max(0.0, quadratic_min(A2, B2, C2, lo, hi) + reach * reach)));
+    }
+  }
+  if (region_count == 0) return;
+
+  // The partner's history is read at the point corresponding to s on its own axis: at the same
+  // distance from the closest approach of the two lines (s*, t*), on the side the axes run to
+  // together, t = t* + sign(u_x . u_y) (s - s*). Parallel axes: the foot itself. A crossing
+  // chord thus meets the partner's own chord point by point (the deepest part of one stem
+  // faces the deepest of the other), not the partner's single section under the crossing.
+  const bool parallel = A2 <= 1e-12;
+  const double s_star = parallel ? 0.0 : -B2 / A2;
+  const double t_star = t0 + s_star * wu;
+  const double mirror = wu >= 0.0 ? 1.0 : -1.0;
+  AxisRun& run = q.runs[q.run_count];
+  run.side = static_cast<std::uint8_t>(side);
+  run.segment = x;
+  run.first = q.count;
+  run.lo = regions[0].lo;
+  run.hi = regions[region_count - 1].hi;
+  const auto run_index = static_cast<std::uint8_t>(q.run_count++);
+  for (int r = 0; r < region_count; ++r) {
+    const Region& region = regions[r];
+    const double share = 0.5;  // every point is integrated along both axes
+    for_each_gauss_point(model, x, region.lo, region.hi, [&](double s, double weight) {
+      if (q.count >= AxisQuadrature::kMaxPoints) return;
+      const Vec3 p = X.start + s * X.direction;
+      double t = 0.0;
+      Vec3 pb;
+      t = std::clamp(t0 + s * wu, 0.0, Y.length);
+      pb = Y.start + t * Y.direction;
+      const double t_history = parallel ? t0 + s * wu : t_star + mirror * (s - s_star);
+      const Vec3 gap = p - pb;
+      const double dist = gap.norm();
+      const double overlap = reach - dist;
+      if (overlap <= 0.0 || dist <= 1e-300) return;
+      AxisPoint& pt = q.points[q.count++];
+      pt.weight = weight * share;
+      pt.overlap = overlap;
+      pt.s = s;
+      pt.run = run_index;
+      pt.partner_rigid = false;
+      if (side == 0) {
+        pt.normal = gap * (1.0 / dist);
+        pt.point_a = p;
+        pt.point_b = pb;
+        pt.hist_a = history_at(model, x, s);
+        pt.hist_b = history_at(model, y, t_history);
+      } else {
+        pt.normal = gap * (-1.0 / dist);
+        pt.point_a = pb;
+        pt.point_b = p;
+        pt.hist_a = history_at(model, y, t_history);
+        pt.hist_b = history_at(model, x, s);
+      }
+    });
+  }
+  run.last = q.count;
+  // Edges: where the overlap with the partner segment (closed, caps included) vanishes; a run
+  // end cut by the segment's end or by the partner's inner joint is no edge.
+  auto overlap_at = [&](double s) {
+    const Vec3 p = X.start + s * X.direction;
+    const double t = std::clamp((p - Y.start).dot(Y.direction), 0.0, Y.length);
+    return reach - (p - (Y.start + t * Y.direction)).norm();
+  };
+  run.lo_edge = overlap_at(run.lo) <= 1e-9 * reach;
+  run.hi_edge = overlap_at(run.hi) <= 1e-9 * reach;
+  run.lo_out_node = run.hi_out_node = -1;
+  mark_outside_nodes(model, run, overlap_at);
+  if (run.last == run.first) --q.run_count;
 }
 
 /// True when both axis-end queries found the inside of the same triangle and every near
@@ -60,6 +222,36 @@ bool on_one_face(const TriangleMesh& mesh, const MeshPointQuery& first, const Me
 
 }  // namespace
 
+int node_station(const Model& model, int segment, int j) {
+  const int k = model.stations_per_segment;
+  const StemInfo& stem = model.stems[model.segments.stem[segment]];
+  const int station = segment * k + j;
+  if (station < stem.first_segment * k || station >= (stem.first_segment + stem.segment_count) * k) return -1;
+  return station;
+}
+
+HistoryAt history_at(const Model& model, int segment, double s) {
+  const int k = model.stations_per_segment;
+  const double l = 2.0 * model.segments.half_length[segment];
+  const double u = s / l * k - 0.5;  // in node spacings from node 0 of the segment
+  const double j = std::floor(u);
+  HistoryAt h;
+  h.lo = segment * k + static_cast<int>(j);
+  h.hi = h.lo + 1;
+  h.frac = u - j;
+  const StemInfo& stem = model.stems[model.segments.stem[segment]];
+  const int first = stem.first_segment * k;
+  const int last = (stem.first_segment + stem.segment_count) * k - 1;
+  if (h.lo < first) {
+    h.lo = h.hi = first;
+    h.frac = 0.0;
+  } else if (h.hi > last) {
+    h.lo = h.hi = last;
+    h.frac = 0.0;
+  }
+  return h;
+}
+
 void compute_segment_axes(const Model& model, const State& state, std::vector<SegmentAxis>& axes) {
   const auto n = static_cast<long>(model.segments.size());
   axes.resize(n);
@@ -73,96 +265,36 @@ void compute_segment_axes(const Model& model, const State& state, std::vector<Se
 
 void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& axes, int a, int b,
                           AxisQuadrature& q) {
-  q.count = 0;
-  q.deepest = 0.0;
+  q.clear();
   const SegmentAxis& A = axes[a];
   const SegmentAxis& B = axes[b];
   const double reach = model.segments.radius[a] + model.segments.radius[b];  // m
-  const Vec3 r0 = A.start - B.start;
   {
     // Bounding spheres: two axis points within reach of each other put the centres within
     // both half lengths plus the reach, so beyond that there is no contact (most candidate
-    // pairs leave here, before the divisions below).
-    const Vec3 centre_gap = r0 + 0.5 * (A.length * A.direction - B.length * B.direction);
+    // pairs leave here).
+    const Vec3 centre_gap = A.start - B.start + 0.5 * (A.length * A.direction - B.length * B.direction);
     const double bound = 0.5 * (A.length + B.length) + reach;
     if (centre_gap.squaredNorm() >= bound * bound) return;
   }
-  const double wu = A.direction.dot(B.direction);
-  const double t0 = r0.dot(B.direction);
-  // Foot on b's axis: t(s) = t0 + s wu must lie in [0, l_b].
-  double lo = 0.0, hi = A.length;
-  if (std::abs(wu) > 1e-15) {
-    double s1 = -t0 / wu, s2 = (B.length - t0) / wu;
-    if (s1 > s2) std::swap(s1, s2);
-    lo = std::max(lo, s1);
-    hi = std::min(hi, s2);
-  } else if (t0 < 0.0 || t0 > B.length) {
-    return;
-  }
-  // A sliver (parallel segments whose feet only meet at a shared end, up to rounding) is no
-  // contact: its points would have ~0 weight but still write the full overlap into the history.
-  if (hi - lo <= 1e-9 * A.length) return;
-  // Distance to b's line: |r_perp + s w_perp|^2 < reach^2.
-  const Vec3 r_perp = r0 - t0 * B.direction;
-  const Vec3 w_perp = A.direction - wu * B.direction;
-  if (!clip_quadratic(w_perp.squaredNorm(), r_perp.dot(w_perp), r_perp.squaredNorm() - reach * reach,
-                      lo, hi)) {
-    return;
-  }
-  // Closest approach of the axes on [lo, hi]: the deepest overlap, for the point laws.
-  {
-    const double A2 = w_perp.squaredNorm(), B2 = r_perp.dot(w_perp);
-    const double s_min = A2 > 1e-18 ? std::clamp(-B2 / A2, lo, hi) : (B2 > 0.0 ? lo : hi);
-    q.deepest = std::max(0.0, reach - (r_perp + s_min * w_perp).norm());
-  }
-  const int k = model.stations_per_segment;
-  const double station_length = A.length / k;
-  // Only the stations the contact interval [lo, hi] reaches.
-  const int st_first = std::clamp(static_cast<int>(lo / station_length), 0, k - 1);
-  const int st_last = std::clamp(static_cast<int>(hi / station_length), 0, k - 1);
-  for (int st = st_first; st <= st_last; ++st) {
-    const double s_lo = std::max(lo, st * station_length);
-    const double s_hi = std::min(hi, (st + 1) * station_length);
-    if (s_hi <= s_lo) continue;
-    const double mid = 0.5 * (s_lo + s_hi), half = 0.5 * (s_hi - s_lo);
-    for (int g = 0; g < 3; ++g) {
-      const double s = mid + half * kGauss3Node[g];
-      const Vec3 pa = A.start + s * A.direction;
-      const double t = std::clamp(t0 + s * wu, 0.0, B.length);
-      const Vec3 pb = B.start + t * B.direction;
-      const Vec3 gap = pa - pb;
-      const double dist = gap.norm();
-      const double overlap = reach - dist;
-      if (overlap <= 0.0 || dist <= 1e-300) continue;
-      AxisPoint& p = q.points[q.count++];
-      p.weight = half * kGauss3Weight[g];
-      p.overlap = overlap;
-      p.normal = gap * (1.0 / dist);
-      p.point_a = pa;
-      p.point_b = pb;
-      p.station_a = a * k + st;
-      p.station_b = station_at(model, b, t / B.length);
-    }
-  }
+  stem_pair_run(model, axes, a, b, 0, q);
+  stem_pair_run(model, axes, b, a, 1, q);
 }
 
 void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, const TriangleMesh& mesh,
                      const Eigen::Isometry3d& link_pose, std::span<const int> candidates,
                      AxisQuadrature& q) {
-  q.count = 0;
-  q.deepest = 0.0;
+  q.clear();
   if (candidates.empty()) return;
   const double R = model.segments.radius[segment];
   const int k = model.stations_per_segment;
-  const int samples = 2 * k + 1;  // station ends and midpoints
   const Eigen::Isometry3d local_T_world = link_pose.inverse();
   const Vec3 start_local = local_T_world * A.start;
   const Vec3 dir_local = local_T_world.linear() * A.direction;
-  const double h = A.length / (samples - 1);  // m between samples
 
   // Only triangles within R of the axis can overlap it: if none, there is no contact. The
-  // samples then query these few; a sample none of them reaches falls back to all candidates
-  // (its overlap is negative either way, but it places the contact edge).
+  // queries search these few; a query none of them reaches falls back to all candidates (its
+  // overlap is negative either way, but it places the contact edge).
   thread_local std::vector<int> near;
   near.clear();
   const Vec3 end_local = start_local + A.length * dir_local;
@@ -178,82 +310,115 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     near.push_back(t);
   }
   if (near.empty()) return;
-
-  // Overlap d = R - signed distance, and the normal, at each sample (link frame).
-  std::array<double, 2 * 16 + 1> overlap{};
-  std::array<Vec3, 2 * 16 + 1> normal, surface;
-  auto query = [&](const Vec3& p) {
+  auto query = [&](double s) {
+    const Vec3 p = start_local + s * dir_local;
     MeshPointQuery m = mesh.closest_on_mesh(p, near);
     if (!std::isfinite(m.signed_distance)) m = mesh.closest_on_mesh(p, candidates);
     return m;
   };
-  const MeshPointQuery first = query(start_local), last = query(end_local);
+  const Mat3 rot = link_pose.linear();
+  AxisRun& run = q.runs[0];
+  run.side = 0;
+  run.segment = segment;
+  run.first = 0;
+  auto add_point = [&](double s, double weight, double overlap, const Vec3& normal_local,
+                       const Vec3& surface_local) {
+    if (overlap <= 0.0 || q.count >= AxisQuadrature::kMaxPoints) return;
+    AxisPoint& p = q.points[q.count++];
+    p.weight = weight;
+    p.overlap = overlap;
+    p.normal = rot * normal_local;
+    p.point_a = A.start + s * A.direction;
+    p.point_b = link_pose * surface_local;
+    p.hist_a = history_at(model, segment, s);
+    p.hist_b = HistoryAt{};
+    p.s = s;
+    p.run = 0;
+    p.partner_rigid = true;
+    q.deepest = std::max(q.deepest, overlap);
+  };
+
+  const MeshPointQuery first = query(0.0), last = query(A.length);
   if (on_one_face(mesh, first, last, near)) {
     // Both ends over the inside of one triangle, and every near triangle in its plane (a
     // segment lying on a flat plate): the projection of the whole axis lies in that triangle
     // (it is convex), no near triangle is closer than the plane, so the signed distance is the
-    // plane's, linear along the axis, with the face normal and the projection as closest
-    // point: exact, from two queries instead of 2k + 1.
+    // plane's, linear along the axis: d(s) = R - n.(p(s) - a), exact from two queries.
     const Vec3& n = mesh.face_normal(first.triangle);
     const Vec3& a = vtx[tri[first.triangle][0]];
-    for (int i = 0; i < samples; ++i) {
-      const Vec3 p = start_local + (i * h) * dir_local;
-      const double height = n.dot(p - a);  // m, signed distance to the face
-      overlap[i] = R - height;
-      normal[i] = n;
-      surface[i] = p - height * n;
+    const double h0 = n.dot(start_local - a), slope = n.dot(dir_local);  // m, m/m
+    double lo = 0.0, hi = A.length;
+    // R - h0 - s slope > 0
+    if (std::abs(slope) <= 1e-300) {
+      if (R - h0 <= 0.0) return;
+    } else if (slope > 0.0) {
+      hi = std::min(hi, (R - h0) / slope);
+    } else {
+      lo = std::max(lo, (R - h0) / slope);
     }
-  } else {
-    for (int i = 0; i < samples; ++i) {
-      const MeshPointQuery m =
-          i == 0 ? first : (i == samples - 1 ? last : query(start_local + (i * h) * dir_local));
-      overlap[i] = R - m.signed_distance;
-      normal[i] = m.normal;
-      surface[i] = m.point;
-    }
+    if (hi <= lo) return;
+    run.lo = lo;
+    run.hi = hi;
+    run.lo_edge = lo > 0.0;
+    run.hi_edge = hi < A.length;
+    run.lo_out_node = run.hi_out_node = -1;
+    mark_outside_nodes(model, run, [&](double s) { return R - h0 - s * slope; });
+    for_each_gauss_point(model, segment, lo, hi, [&](double s, double weight) {
+      const Vec3 p = start_local + s * dir_local;
+      const double height = h0 + s * slope;
+      add_point(s, weight, R - height, n, Vec3(p - height * n));
+    });
+    // d is linear: its largest value is at an end of the contact (the point laws' delta).
+    q.deepest = std::max(R - h0 - lo * slope, R - h0 - hi * slope);
+    run.last = q.count;
+    if (q.count > 0) q.run_count = 1;
+    return;
   }
-  bool any = false;
-  for (int i = 0; i < samples; ++i) any = any || overlap[i] > 0.0;
-  if (!any) return;
-  // d is linear between samples, so its largest value is at a sample (point laws).
-  for (int i = 0; i < samples; ++i) q.deepest = std::max(q.deepest, overlap[i]);
-  // Normals and surface points to the world once per sample: the pose is affine, so it
-  // commutes with the interpolation below (and a rotation with the normalisation).
-  const Mat3 rot = link_pose.linear();
+
+  // General surface: the exact signed distance at samples two per node spacing (the segment's
+  // ends, its nodes and the midpoints between them), the contact edges by bisection on it, and
+  // every quadrature point queried exactly (no interpolation: a curved part keeps its full
+  // overlap between samples).
+  const double spacing = A.length / k;  // m between nodes
+  const int samples = 2 * k + 1;
+  std::array<double, 2 * kMaxHistoryNodes + 1> position{}, overlap{};
+  for (int i = 0; i < samples; ++i) position[i] = 0.5 * i * spacing;
   for (int i = 0; i < samples; ++i) {
-    normal[i] = rot * normal[i];
-    surface[i] = link_pose * surface[i];
+    const MeshPointQuery m = i == 0 ? first : (i == samples - 1 ? last : query(position[i]));
+    overlap[i] = R - m.signed_distance;
+    q.deepest = std::max(q.deepest, overlap[i]);
   }
+  auto overlap_at = [&](double s) { return R - query(s).signed_distance; };
+  auto edge = [&](double s_out, double s_in) {  // overlap(s_out) <= 0 < overlap(s_in)
+    for (int it = 0; it < 40 && std::abs(s_in - s_out) > 1e-9 * A.length; ++it) {
+      const double mid = 0.5 * (s_in + s_out);
+      (overlap_at(mid) > 0.0 ? s_in : s_out) = mid;
+    }
+    return s_in;
+  };
+  bool started = false;
   for (int i = 0; i + 1 < samples; ++i) {
     const double d0 = overlap[i], d1 = overlap[i + 1];
     if (d0 <= 0.0 && d1 <= 0.0) continue;
-    // The overlapping part of the piece, d linear between the samples.
-    double u_lo = 0.0, u_hi = 1.0;
-    if (d0 <= 0.0) u_lo = d0 / (d0 - d1);
-    if (d1 <= 0.0) u_hi = d0 / (d0 - d1);
-    const double u_mid = 0.5 * (u_lo + u_hi), u_half = 0.5 * (u_hi - u_lo);
-    for (int g = 0; g < 2; ++g) {
-      const double u = u_mid + u_half * kGauss2Node[g];
-      const double d = d0 + u * (d1 - d0);
-      if (d <= 0.0) continue;
-      Vec3 n = normal[i];  // unit; on one face both samples have the same normal
-      if (normal[i + 1] != normal[i]) {
-        n = (1.0 - u) * normal[i] + u * normal[i + 1];
-        const double nn = n.norm();
-        if (nn <= 1e-300) continue;
-        n /= nn;
-      }
-      const double s = (i + u) * h;
-      AxisPoint& p = q.points[q.count++];
-      p.weight = u_half * h;
-      p.overlap = d;
-      p.normal = n;
-      p.point_a = A.start + s * A.direction;
-      p.point_b = (1.0 - u) * surface[i] + u * surface[i + 1];
-      p.station_a = station_at(model, segment, s / A.length);
-      p.station_b = -1;
+    double lo = position[i], hi = position[i + 1];
+    if (d0 <= 0.0) lo = edge(lo, hi);
+    if (d1 <= 0.0) hi = edge(hi, lo);
+    if (!started) {
+      run.lo = lo;
+      run.lo_edge = d0 <= 0.0;
+      started = true;
     }
+    run.hi = hi;
+    run.hi_edge = d1 <= 0.0;
+    for_each_gauss_point(model, segment, lo, hi, [&](double s, double weight) {
+      const MeshPointQuery m = query(s);
+      add_point(s, weight, R - m.signed_distance, m.normal, m.point);
+    });
   }
+  run.last = q.count;
+  run.lo_out_node = run.hi_out_node = -1;
+  if (started) mark_outside_nodes(model, run, overlap_at);
+  if (q.count > 0) q.run_count = 1;
 }
 
 }  // namespace stemsim

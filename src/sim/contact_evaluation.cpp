@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "contact/friction.hpp"
 #include "contact/series_split.hpp"
@@ -11,106 +12,122 @@ namespace stemsim {
 
 namespace {
 
-/// This contact's history candidates are history[first, end): one per station, its largest.
-struct HistorySink {
-  std::vector<HistoryCandidate>& history;
-  std::size_t first;
-  void add(int station, double d, const PairLaw& law, int partner) {
-    for (std::size_t i = first; i < history.size(); ++i) {
-      HistoryCandidate& h = history[i];
-      if (h.station == station) {
-        if (d > h.deformation) {
-          h.deformation = d;
-          h.crack_deformation = law.crack_deformation;
-          h.partner = static_cast<std::int16_t>(partner);
-        }
-        return;
-      }
-    }
-    history.push_back({station, d, law.crack_deformation, static_cast<std::int16_t>(partner)});
-  }
-};
-
-/// One side's history candidate for the station its points are on now: consecutive points of
-/// a station (its Gauss points) fold into one running maximum before reaching the sink.
-struct PendingHistory {
-  HistorySink& sink;
-  const PairLaw& law;
-  int partner;
-  int station = -1;
-  double deformation = 0.0;  // m
-  void add(int s, double d) {
-    if (s == station) {
-      deformation = std::max(deformation, d);
-      return;
-    }
-    flush();
-    station = s;
-    deformation = d;
-  }
-  void flush() {
-    if (station >= 0) sink.add(station, deformation, law, partner);
-    station = -1;
-  }
-};
-
-/// Elastic normal force (N) at each quadrature point; returns the tangent stiffness (N/m).
+/// Elastic normal force sums over the quadrature points.
 struct NormalSums {
   double force = 0.0;      // N, sum of the point forces
   double stiffness = 0.0;  // N/m
   double energy = 0.0;     // J
 };
 
-/// The branch of one side's curve under the history of its station, looked up again only when
-/// the station changes (a station's Gauss points come in a row).
-struct StationBranch {
-  int station = -1;
+/// One side's curve branch under the history read at a point, looked up again only when the
+/// history there differs from the previous point's (neighbouring points often share it).
+struct PointBranch {
+  double d_max = -1.0;
+  bool damaged = false;
   const PlasticCurveSet* curves = nullptr;
   PlasticCurveSet::Branch branch;
   double zero_limit = 0.0;  // m, curves->zero_force_limit(branch)
-  void at(const State& state, const PlasticLaw& law, int s) {
-    if (s == station) return;
-    station = s;
-    curves = &law.curves(state.damaged[s] != 0);
-    branch = curves->branch(state.d_max[s]);
+  void at(const State& state, const PlasticLaw& law, const HistoryAt& h) {
+    const double d = h.d_max(state);
+    const bool dam = h.damaged(state);
+    if (curves != nullptr && d == d_max && dam == damaged) return;
+    d_max = d;
+    damaged = dam;
+    curves = &law.curves(dam);
+    branch = curves->branch(d);
     zero_limit = curves->zero_force_limit(branch);
   }
 };
 
-NormalSums line_law_forces(const State& state, const PlasticLaw& law_a, const PlasticLaw* law_b,
-                           const ContactLaws& laws, const AxisQuadrature& q,
+/// History node candidates of one run: the run's own deformation profile (its points, with 0
+/// at a contact edge and the nearest point's value at a cut end) interpolated linearly at the
+/// history nodes of its segment inside the run. For the concave profiles of crossings, curved
+/// parts and tilts the interpolant lies below the profile, so a node never records more than
+/// its location reached. Only candidates that can change the node (past its d_max, or past the
+/// crack deformation) are kept.
+void write_run_history(const Model& model, const State& state, const AxisQuadrature& q,
+                       const AxisRun& run, const std::array<double, AxisQuadrature::kMaxPoints>& own,
+                       const PairLaw& law, int partner, std::vector<HistoryCandidate>& history) {
+  if (run.last <= run.first) return;
+  const int k = model.stations_per_segment;
+  const double spacing = 2.0 * model.segments.half_length[run.segment] / k;
+  const int j_first = std::max(0, static_cast<int>(std::ceil(run.lo / spacing - 0.5)));
+  const int j_last = std::min(k - 1, static_cast<int>(std::floor(run.hi / spacing - 0.5)));
+  int i = run.first;  // first point at or after the node
+  for (int j = j_first; j <= j_last; ++j) {
+    const double sj = (j + 0.5) * spacing;
+    if (sj < run.lo || sj > run.hi) continue;
+    while (i < run.last && q.points[i].s < sj) ++i;
+    double d = 0.0;
+    if (i == run.first) {  // before the first point
+      const double s0 = q.points[i].s;
+      d = run.lo_edge && s0 > run.lo ? own[i] * (sj - run.lo) / (s0 - run.lo) : own[i];
+    } else if (i == run.last) {  // after the last point
+      const int l = run.last - 1;
+      const double s1 = q.points[l].s;
+      d = run.hi_edge && run.hi > s1 ? own[l] * (run.hi - sj) / (run.hi - s1) : own[l];
+    } else {
+      const double s0 = q.points[i - 1].s, s1 = q.points[i].s;
+      const double u = s1 > s0 ? (sj - s0) / (s1 - s0) : 1.0;
+      d = (1.0 - u) * own[i - 1] + u * own[i];
+    }
+    const int station = run.segment * k + j;
+    if (d <= state.d_max[station] && (d <= law.crack_deformation)) continue;
+    history.push_back({station, d, law.crack_deformation, static_cast<std::int16_t>(partner)});
+  }
+  // The nodes just past the ends: the signed continuation of the profile (negative past an
+  // edge), in the share of the deformation the end point has.
+  auto outside = [&](int station, double overlap, int edge_point) {
+    if (station < 0) return;
+    const double p_overlap = q.points[edge_point].overlap;
+    const double share = p_overlap > 0.0 ? own[edge_point] / p_overlap : 1.0;
+    const double d = share * overlap;
+    // Interpolation support only: it never cracks a location the contact does not reach.
+    if (d > state.d_max[station])
+      history.push_back({station, d, std::numeric_limits<double>::infinity(),
+                         static_cast<std::int16_t>(partner)});
+  };
+  outside(run.lo_out_node, run.lo_out_overlap, run.first);
+  outside(run.hi_out_node, run.hi_out_overlap, run.last - 1);
+}
+
+NormalSums line_law_forces(const Model& model, const State& state, const PlasticLaw& law_a,
+                           const PlasticLaw* law_b, const ContactLaws& laws,
+                           const AxisQuadrature& q,
                            std::array<double, AxisQuadrature::kMaxPoints>& point_force,
-                           HistorySink& history) {
+                           std::vector<HistoryCandidate>& history) {
   NormalSums sums;
-  StationBranch side_a, side_b;
-  PendingHistory history_a{history, *laws.a, laws.partner_of_a};
-  PendingHistory history_b{history, laws.b != nullptr ? *laws.b : *laws.a, laws.partner_of_b};
+  PointBranch side_a, side_b;
+  std::array<double, AxisQuadrature::kMaxPoints> own;  // m, the run's own stem's deformation
   for (int i = 0; i < q.count; ++i) {
     const AxisPoint& p = q.points[i];
-    side_a.at(state, law_a, p.station_a);
+    side_a.at(state, law_a, p.hist_a);
     double f = 0.0, k = 0.0, e = 0.0;  // N/m, N/m^2, J/m
-    if (law_b == nullptr) {
-      // Plate / mesh: the stem takes the whole deformation.
+    const bool along_b = q.runs[p.run].side == 1;
+    if (law_b == nullptr || (p.partner_rigid && !along_b)) {
+      // Plate / mesh, or b touched with its stem end: a takes the whole deformation.
       const PlasticCurveSet::State s = side_a.curves->evaluate(p.overlap, side_a.branch);
       f = s.force;
       k = s.slope;
       e = s.energy;
-      history_a.add(p.station_a, p.overlap);
+      own[i] = p.overlap;
+    } else if (p.partner_rigid) {
+      // a touched with its stem end, along b's axis: b takes the whole deformation.
+      side_b.at(state, *law_b, p.hist_b);
+      const PlasticCurveSet::State s = side_b.curves->evaluate(p.overlap, side_b.branch);
+      f = s.force;
+      k = s.slope;
+      e = s.energy;
+      own[i] = p.overlap;
     } else {
       // Stem pair: the overlap is shared in series, f_a(d_a) = f_b(d_b), d_a + d_b = delta;
       // the series stiffness k_a k_b / (k_a + k_b).
-      side_b.at(state, *law_b, p.station_b);
+      side_b.at(state, *law_b, p.hist_b);
       double d_a = 0.0;
       if (split_in_zero_interval(side_a.zero_limit, side_b.zero_limit, p.overlap, d_a)) {
         // Both stems unloaded below where their forces start (crushed stems, mostly): no
-        // force; the history still sees the parts where they could change it (a table may
-        // start with zeros past d_max; a part below d_max and its crack deformation changes
-        // nothing in apply_history).
-        const double d_b = p.overlap - d_a;
-        if (d_a >= side_a.branch.d_max || d_a > history_a.law.crack_deformation)
-          history_a.add(p.station_a, d_a);
-        if (d_b >= side_b.branch.d_max || d_b > history_b.law.crack_deformation)
-          history_b.add(p.station_b, d_b);
+        // force, no stiffness, no energy.
+        own[i] = along_b ? p.overlap - d_a : d_a;
         point_force[i] = 0.0;
         continue;
       }
@@ -120,16 +137,19 @@ NormalSums line_law_forces(const State& state, const PlasticLaw& law_a, const Pl
       const double ka = split.state1.slope, kb = split.state2.slope;
       k = (ka > 0.0 && kb > 0.0) ? ka * kb / (ka + kb) : 0.0;
       e = split.state1.energy + split.state2.energy;
-      history_a.add(p.station_a, split.d1);
-      history_b.add(p.station_b, split.d2);
+      own[i] = along_b ? split.d2 : split.d1;
     }
     point_force[i] = f * p.weight;
     sums.force += point_force[i];
     sums.stiffness += k * p.weight;
     sums.energy += e * p.weight;
   }
-  history_a.flush();
-  history_b.flush();
+  for (int r = 0; r < q.run_count; ++r) {
+    const AxisRun& run = q.runs[r];
+    const bool along_b = run.side == 1 && laws.b != nullptr;
+    write_run_history(model, state, q, run, own, along_b ? *laws.b : *laws.a,
+                      along_b ? laws.partner_of_b : laws.partner_of_a, history);
+  }
   return sums;
 }
 
@@ -157,6 +177,13 @@ NormalSums point_law_force(const PointLaw& law, const AxisQuadrature& q,
   return sums;
 }
 
+}  // namespace
+
+namespace {
+void evaluate_contact_forces(const Model& model, const State& state, int a,
+                             const PartnerMotion& partner, const ContactLaws& laws,
+                             const AxisQuadrature& q, double dt, const Vec3& carried, Vec3* spring,
+                             ContactResult& out, std::vector<HistoryCandidate>& history);
 }  // namespace
 
 ContactLaws stem_pair_laws(const Model& model, const ContactMatrix& matrix, int a, int b) {
@@ -195,11 +222,26 @@ void apply_history(const std::vector<HistoryCandidate>& history, State& state, i
 }
 
 void evaluate_contact(const Model& model, const State& state, int a, const PartnerMotion& partner,
-                      const ContactLaws& laws, const AxisQuadrature& q, double dt,
+                      const ContactLaws& laws, const AxisQuadrature& q, double dt, Vec3* spring,
                       ContactResult& out, std::vector<HistoryCandidate>& history) {
   out = ContactResult{};
+  if (spring != nullptr) {
+    // Dropped unless this evaluation carries it on (a contact that ends loses its history).
+    const Vec3 carried = *spring;
+    *spring = Vec3::Zero();
+    evaluate_contact_forces(model, state, a, partner, laws, q, dt, carried, spring, out, history);
+  } else {
+    evaluate_contact_forces(model, state, a, partner, laws, q, dt, Vec3::Zero(), nullptr, out, history);
+  }
+}
+
+namespace {
+
+void evaluate_contact_forces(const Model& model, const State& state, int a,
+                             const PartnerMotion& partner, const ContactLaws& laws,
+                             const AxisQuadrature& q, double dt, const Vec3& carried, Vec3* spring,
+                             ContactResult& out, std::vector<HistoryCandidate>& history) {
   if (q.count == 0 || laws.a == nullptr || !laws.a->law) return;
-  HistorySink sink{history, history.size()};
   std::array<double, AxisQuadrature::kMaxPoints> point_force;  // N per point, [0, q.count) set by the law
 
   NormalSums sums;
@@ -210,7 +252,7 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
       law_b = std::get_if<PlasticLaw>(laws.b->law.get());
       if (law_b == nullptr) law_b = &law_a;  // partner declared a point law: share a's curve
     }
-    sums = line_law_forces(state, law_a, law_b, laws, q, point_force, sink);
+    sums = line_law_forces(model, state, law_a, law_b, laws, q, point_force, history);
   } else {
     sums = std::visit(
         [&](const auto& law) -> NormalSums {
@@ -277,11 +319,14 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
   out.active = true;
 
   // Normal damping c = 2 zeta sqrt(k_t m_eff) on the tangent stiffness; total never attractive.
+  // A stem pair's ratio is the mean of both stems' laws (the same for either numbering).
   const double m_a = model.segments.mass[a];
   const double m_eff = partner.mass > 0.0 ? m_a * partner.mass / (m_a + partner.mass) : m_a;
   const double approach =
       -(velocity_a(centroid_a) - partner.point_velocity(centroid_b)).dot(normal);  // m/s
-  const double c = 2.0 * laws.a->damping_ratio * std::sqrt(std::max(sums.stiffness, 0.0) * m_eff);
+  const double zeta = laws.b != nullptr ? 0.5 * (laws.a->damping_ratio + laws.b->damping_ratio)
+                                        : laws.a->damping_ratio;
+  const double c = 2.0 * zeta * std::sqrt(std::max(sums.stiffness, 0.0) * m_eff);
   const double normal_total = std::max(0.0, sums.force + c * approach);  // N
   const double damping_force = normal_total - sums.force;
   if (damping_force != 0.0) {
@@ -293,20 +338,40 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
     out.damping_power += damping_force * approach;
   }
 
-  // Werner–Haff friction at the contact point on a's surface.
-  if (laws.a->mu > 0.0 && normal_total > 0.0) {
+  // Friction at the contact point on a's surface (the material pair's, physics.md §3).
+  const PairLaw& pair = *laws.a;
+  if (pair.mu > 0.0 && normal_total > 0.0) {
     const Vec3 contact = centroid_a - model.segments.radius[a] * normal;
     const Vec3 v_rel = velocity_a(contact) - partner.point_velocity(contact);
     const Vec3 v_t = tangential_velocity(v_rel, normal);
-    // Automatic viscosity: the stiffest that stays stable explicitly, 0.1 m_eff / dt.
-    const double gamma = laws.a->gamma_t > 0.0 ? laws.a->gamma_t : 0.1 * m_eff / dt;
-    const FrictionForce fr = werner_haff_friction(v_t, normal_total, laws.a->mu, gamma);
-    out.force_a += fr.force;
-    out.torque_a += (contact - centre_a).cross(fr.force);
-    out.force_b -= fr.force;
-    out.torque_b += (contact - partner.reference).cross(-fr.force);
-    out.friction_power += fr.dissipated_power;
+    Vec3 force = Vec3::Zero();
+    if (pair.friction_model == FrictionSpec::Model::Spring && spring != nullptr) {
+      // Cundall–Strack: k_t = ratio * k_n on the contact's tangent normal stiffness, damped
+      // like the normal direction.
+      const double k_t = pair.stiffness_ratio * std::max(sums.stiffness, 0.0);
+      const double c_t = 2.0 * zeta * std::sqrt(k_t * m_eff);
+      *spring = carried;
+      const SpringFriction fr =
+          spring_friction(*spring, normal, v_t, dt, k_t, c_t, normal_total, pair.mu);
+      force = fr.force;
+      out.friction_power += fr.work_rate;
+      out.tangential_energy = fr.stored_energy;
+    } else {
+      // Werner–Haff; automatic viscosity: the stiffest that stays stable explicitly,
+      // 0.1 m_eff / dt.
+      const double step = model.time_step > 0.0 ? model.time_step : 1e-6;
+      const double gamma = pair.gamma_t > 0.0 ? pair.gamma_t : 0.1 * m_eff / step;
+      const FrictionForce fr = werner_haff_friction(v_t, normal_total, pair.mu, gamma);
+      force = fr.force;
+      out.friction_power += fr.dissipated_power;
+    }
+    out.force_a += force;
+    out.torque_a += (contact - centre_a).cross(force);
+    out.force_b -= force;
+    out.torque_b += (contact - partner.reference).cross(-force);
   }
 }
+
+}  // namespace
 
 }  // namespace stemsim

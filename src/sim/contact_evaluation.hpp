@@ -39,7 +39,9 @@ struct ContactResult {
   double elastic_energy = 0.0;   // J stored
   double elastic_power = 0.0;    // W absorbed by the elastic normal force (plastic work rate + dE)
   double damping_power = 0.0;    // W dissipated (>= 0)
-  double friction_power = 0.0;   // W dissipated (>= 0)
+  double friction_power = 0.0;   // W, work rate of friction on the relative motion (spring
+                                 // friction: its storage rate plus the dissipation)
+  double tangential_energy = 0.0;  // J stored in the tangential spring
 };
 
 struct ContactLaws {
@@ -55,10 +57,12 @@ ContactLaws stem_pair_laws(const Model& model, const ContactMatrix& matrix, int 
 ContactLaws link_laws(const Model& model, const ContactMatrix& matrix, int a, int link);
 
 /// Evaluates the contact of segment a with its partner from the quadrature points.
-/// `dt` (s) sets the automatic Werner–Haff viscosity. Line laws append the deformation each
-/// touched history station reached (one entry per station, its largest) to `history`.
+/// `dt` (s): the step the tangential spring is stretched over (0 at the initial evaluation);
+/// `spring` (N, world): the contact's carried Cundall–Strack force, updated in place and zeroed
+/// when the contact carries no normal force (null: no spring friction). Line laws append the
+/// deformation history nodes reach to `history`.
 void evaluate_contact(const Model& model, const State& state, int a, const PartnerMotion& partner,
-                      const ContactLaws& laws, const AxisQuadrature& q, double dt,
+                      const ContactLaws& laws, const AxisQuadrature& q, double dt, Vec3* spring,
                       ContactResult& out, std::vector<HistoryCandidate>& history);
 
 /// Raises d_max (and its partner) and the damage flag of each station with the candidates.

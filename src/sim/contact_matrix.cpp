@@ -28,6 +28,43 @@ int ContactMatrix::partner_index(const std::string& name) const {
   return it == partner_names_.end() ? -1 : static_cast<int>(it - partner_names_.begin());
 }
 
+namespace {
+
+bool same_friction(const FrictionSpec& x, const FrictionSpec& y) {
+  return x.mu == y.mu && x.model == y.model && x.gamma_t == y.gamma_t &&
+         x.stiffness_ratio == y.stiffness_ratio;
+}
+
+/// Friction of a material pair (physics.md §3: one entry per pair, symmetric): the material's
+/// entry for the partner, or the partner material's entry for it; both given and different
+/// is an InputError naming both keys.
+const FrictionSpec* pair_friction(const Scenario& sc, const Model& model, int material,
+                                  const std::string& partner) {
+  const MaterialSpec& mat = model.materials[material].spec;
+  const auto own = mat.friction.find(partner);
+  const FrictionSpec* mine = own != mat.friction.end() ? &own->second : nullptr;
+  const FrictionSpec* theirs = nullptr;
+  for (const MaterialInfo& other : model.materials) {
+    if (other.spec.name != partner) continue;
+    const auto it = other.spec.friction.find(mat.name);
+    if (it != other.spec.friction.end()) theirs = &it->second;
+  }
+  if (mine && theirs && !same_friction(*mine, *theirs)) {
+    const std::string key = "materials." + mat.name + ".friction." + partner;
+    const std::string other_key = "materials." + partner + ".friction." + mat.name;
+    const int line = mine->source.line > 0 ? mine->source.line : sc.line_of(key);
+    throw InputError(mine->source.file.empty() ? sc.file : mine->source.file, line, key,
+                     "the same friction as " + other_key + " (line " +
+                         std::to_string(theirs->source.line > 0 ? theirs->source.line
+                                                                : sc.line_of(other_key)) +
+                         "): friction belongs to the material pair",
+                     "a different entry");
+  }
+  return mine ? mine : theirs;
+}
+
+}  // namespace
+
 ContactMatrix::ContactMatrix(const Scenario& sc, const Model& model,
                              const std::vector<std::string>& link_materials) {
   for (const MaterialInfo& m : model.materials) partner_names_.push_back(m.spec.name);
@@ -73,10 +110,11 @@ ContactMatrix::ContactMatrix(const Scenario& sc, const Model& model,
         pl.law = std::make_shared<const NormalLaw>(make_normal_law(spec, section, mat));
         pl.is_line_law = find_normal_model(spec).is_line_law;
         pl.damping_ratio = law_damping_ratio(spec);
-        const auto f = mat.friction.find(partner);
-        if (f != mat.friction.end()) {
-          pl.mu = f->second.mu;
-          pl.gamma_t = f->second.gamma_t;
+        if (const FrictionSpec* f = pair_friction(sc, model, stem.material, partner)) {
+          pl.mu = f->mu;
+          pl.friction_model = f->model;
+          pl.gamma_t = f->gamma_t;
+          pl.stiffness_ratio = f->stiffness_ratio;
         }
         pl.crack_deformation = std::numeric_limits<double>::infinity();
         if (const auto* plastic = std::get_if<PlasticLaw>(pl.law.get())) {

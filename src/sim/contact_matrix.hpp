@@ -19,7 +19,9 @@ struct PairLaw {
   bool is_line_law = false;
   double damping_ratio = 0.0;  // of the normal damping (from restitution or ratio)
   double mu = 0.0;             // Coulomb friction coefficient
+  FrictionSpec::Model friction_model = FrictionSpec::Model::Spring;
   double gamma_t = 0.0;        // N s/m, Werner–Haff viscous coefficient (0 = automatic)
+  double stiffness_ratio = 2.0 / 7.0;  // Cundall–Strack spring: k_t / k_n
   double crack_deformation = 0.0;  // m, +inf without damage
 };
 

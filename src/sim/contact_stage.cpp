@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include <fmt/format.h>
+
 #include "core/parallel.hpp"
 #include "sim/axis_quadrature.hpp"
 #include "sim/broadphase.hpp"
@@ -11,6 +13,7 @@
 #include "sim/contact_matrix.hpp"
 #include "sim/link_mesh_bvh.hpp"
 #include "sim/machine_model.hpp"
+#include "sim/simulation_unstable.hpp"
 
 namespace stemsim {
 
@@ -71,6 +74,14 @@ class DemContactStage final : public ContactStage {
   };
   std::vector<std::uint8_t> active_;
   std::vector<ContactForces> forces_;
+  // Per contact: the Cundall–Strack spring force it carries (N, world), kept across pair-list
+  // rebuilds by the contact's key (segment a, partner segment or link).
+  std::vector<Vec3> springs_;
+  std::vector<std::uint8_t> through_;  // per link contact: the segment's axis is past the surface
+  void report_pass_through(const Model& model, const State& state) const;
+  std::vector<std::uint64_t> spring_keys_;  // contact_key of each contact of this list
+  std::uint64_t contact_key(std::size_t k) const;
+  void carry_springs(const std::vector<std::pair<std::uint64_t, Vec3>>& old_springs);
   // Power sums per block of kPowerBlock contacts, each summed in contact order, then the
   // blocks in block order: the same sums for any thread count, without a serial pass over
   // all results.
@@ -118,8 +129,38 @@ void DemContactStage::update_machine(State& state) {
                                         link_velocity_, link_spin_);
 }
 
+std::uint64_t DemContactStage::contact_key(std::size_t k) const {
+  // Stem pairs (a, b) and link contacts (a, link): partner ids kept apart by the top bit.
+  if (k < stem_contact_count_) {
+    const SegmentPair& p = broadphase_->segment_pairs()[k];
+    return (static_cast<std::uint64_t>(p.a) << 32) | static_cast<std::uint32_t>(p.b);
+  }
+  const LinkContact& c = link_contacts_[k - stem_contact_count_];
+  return (static_cast<std::uint64_t>(c.a) << 32) | (0x80000000u | static_cast<std::uint32_t>(c.link));
+}
+
+void DemContactStage::carry_springs(const std::vector<std::pair<std::uint64_t, Vec3>>& old_springs) {
+  springs_.assign(contact_count(), Vec3::Zero());
+  if (old_springs.empty()) return;
+  const auto n = static_cast<long>(contact_count());
+#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
+  for (long k = 0; k < n; ++k) {
+    const std::uint64_t key = contact_key(static_cast<std::size_t>(k));
+    const auto it = std::lower_bound(old_springs.begin(), old_springs.end(), key,
+                                     [](const auto& e, std::uint64_t x) { return e.first < x; });
+    if (it != old_springs.end() && it->first == key) springs_[k] = it->second;
+  }
+}
+
 void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   const auto& seg = model.segments;
+  // The springs the old list carries, by key (the old pair list is gone once the broadphase
+  // has rebuilt, so the stem pairs' keys were kept at the last compute).
+  std::vector<std::pair<std::uint64_t, Vec3>> old_springs;
+  for (std::size_t k = 0; k < springs_.size() && k < spring_keys_.size(); ++k)
+    if (springs_[k] != Vec3::Zero()) old_springs.emplace_back(spring_keys_[k], springs_[k]);
+  std::sort(old_springs.begin(), old_springs.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
   link_contacts_.clear();
   // Stem pairs: the broadphase's list as it is (a pair whose matrix entry has no law is
   // skipped where it touches).
@@ -179,6 +220,10 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
       seg_offsets_, seg_entries_);
   active_.resize(contact_count());
   forces_.resize(contact_count());
+  carry_springs(old_springs);
+  through_.assign(link_contacts_.size(), 0);
+  spring_keys_.resize(contact_count());
+  for (std::size_t k = 0; k < contact_count(); ++k) spring_keys_[k] = contact_key(k);
 }
 
 ContactPower DemContactStage::compute(const Model& model, State& state, StageTimer& timer,
@@ -188,7 +233,6 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
   timer.time(Stage::Broadphase, [&] {
     if (broadphase_->update(model, state, link_poses_)) rebuild_contacts(model, state);
   });
-  const double step = model.time_step > 0.0 ? model.time_step : 1e-6;
   timer.time(Stage::Narrowphase, [&] {
     compute_segment_axes(model, state, axes_);
     const auto count = static_cast<long>(contact_count());
@@ -222,9 +266,11 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
               __builtin_prefetch(&state.d_max[static_cast<std::size_t>(ahead) * model.stations_per_segment]);
             }
             stem_pair_quadrature(model, axes_, p.a, p.b, q);
-            if (q.count == 0) continue;
             laws = stem_pair_laws(model, *matrix_, p.a, p.b);
-            if (!laws.a->law || !laws.b->law) continue;
+            if (q.count == 0 || !laws.a->law || !laws.b->law) {
+              springs_[k] = Vec3::Zero();  // no contact: its friction history ends
+              continue;
+            }
             a = p.a;
             partner.reference = state.position[p.b];
             partner.velocity = state.velocity[p.b];
@@ -240,12 +286,14 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
             const std::span<const int> triangles(buffer.data() + c.triangles_begin,
                                                  buffer.data() + c.triangles_end);
             mesh_quadrature(model, axes_[c.a], c.a, link_bvh_[c.link]->mesh(), pose, triangles, q);
+            // The axis itself past the surface: the stem went through the part.
+            if (q.deepest > model.segments.radius[c.a]) through_[k - stem_count] = 1;
             partner.reference = pose.translation();
             partner.velocity = link_velocity_[c.link];
             partner.angular_velocity = link_spin_[c.link];
             partner.mass = 0.0;
           }
-          evaluate_contact(model, state, a, partner, laws, q, step, r, history);
+          evaluate_contact(model, state, a, partner, laws, q, dt, &springs_[k], r, history);
           sums.elastic_energy += r.elastic_energy;
           if (!r.active) continue;
           // 1: forces in forces_[k]; 2: active without force (nothing to gather).
@@ -255,6 +303,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
           sums.elastic_absorbed += r.elastic_power;
           sums.damping += r.damping_power;
           sums.friction += r.friction_power;
+          sums.tangential_energy += r.tangential_energy;
           // The machine's work rate on the stem: the force on the stem at the link's velocity.
           if (link >= 0)
             sums.machine += -r.force_b.dot(link_velocity_[link]) - r.torque_b.dot(link_spin_[link]);
@@ -264,11 +313,29 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
     }
     gather(model, state, power);
   });
+  report_pass_through(model, state);
   absorbed_elastic_work_ += power.elastic_absorbed * dt;
   stored_elastic_energy_ = power.elastic_energy;
   if (!computed_) initial_elastic_energy_ = power.elastic_energy;
   computed_ = true;
   return power;
+}
+
+void DemContactStage::report_pass_through(const Model& model, const State& state) const {
+  for (std::size_t i = 0; i < through_.size(); ++i) {
+    if (!through_[i]) continue;
+    const LinkContact& c = link_contacts_[i];
+    const int stem = model.segments.stem[c.a];
+    throw SimulationUnstable(
+        state.time, c.a,
+        fmt::format("a stem went through a machine part at t = {:.6g} s: stem {} segment {} has its "
+                    "axis past the surface of link '{}' (a contact deformation larger than the "
+                    "stem's radius {:.4g} mm); the part moved faster or pressed harder than the "
+                    "contact law can hold (time step {:.4g} s)",
+                    state.time, stem, model.segments.index_in_stem[c.a],
+                    machine_->description.links[c.link].name, 1e3 * model.segments.radius[c.a],
+                    model.time_step));
+  }
 }
 
 void DemContactStage::gather(const Model& model, State& state, ContactPower& power) {
@@ -297,6 +364,7 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
     power.elastic_absorbed += b.elastic_absorbed;
     power.damping += b.damping;
     power.friction += b.friction;
+    power.tangential_energy += b.tangential_energy;
     power.machine += b.machine;
   }
   for (LinkLoad& l : link_loads_) l = LinkLoad{};

@@ -22,7 +22,8 @@ struct ContactPower {
   double machine = 0.0;   // W, work rate of the machine links on the stems
   double elastic_absorbed = 0.0;  // W, work rate absorbed by the elastic normal forces
   double damping = 0.0;   // W, dissipated by contact damping (>= 0)
-  double friction = 0.0;  // W, dissipated by friction (>= 0)
+  double friction = 0.0;  // W, work rate of friction on the relative motion
+  double tangential_energy = 0.0;  // J stored in the contacts' tangential springs now
   double elastic_energy = 0.0;  // J, recoverable energy stored in the contacts now
   int contact_count = 0;
 };

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/input_error.hpp"
+#include "sim/axis_quadrature.hpp"
 #include "sim/integrator.hpp"
 #include "sim/stable_time_step.hpp"
 #include "sim/stem_builder.hpp"
@@ -44,6 +45,21 @@ StemProperties sample_stem(const StemGroupSpec& g, std::mt19937_64& rng) {
   return p;
 }
 
+/// History nodes per segment so that the node spacing is at most a quarter of
+/// the smallest nominal outer radius (a crossing chord spans several nodes: README "Contact
+/// laws"), at least 4, at most kMaxHistoryNodes.
+int automatic_history_nodes(const Scenario& sc) {
+  constexpr double kNodeSpacingPerRadius = 0.25;
+  int k = 4;
+  for (const StemGroupSpec& g : sc.stems) {
+    const double radius = 0.5 * g.outer_diameter.nominal();
+    const double segment = g.length.nominal() / std::max(g.segments, 1);
+    if (!(radius > 0.0) || !(segment > 0.0)) continue;
+    k = std::max(k, static_cast<int>(std::ceil(segment / (kNodeSpacingPerRadius * radius) - 1e-9)));
+  }
+  return std::min(k, kMaxHistoryNodes);
+}
+
 }  // namespace
 
 BuiltScenario build_scenario(const Scenario& sc) {
@@ -52,7 +68,9 @@ BuiltScenario build_scenario(const Scenario& sc) {
   Model& model = *built.model;
   State& state = built.state;
   model.name = sc.name;
-  model.stations_per_segment = sc.simulation.history_stations;
+  model.stations_per_segment = sc.simulation.history_stations > 0
+                                   ? sc.simulation.history_stations
+                                   : automatic_history_nodes(sc);
   model.duration = sc.simulation.duration;
   model.gravity = sc.simulation.gravity;
   model.global_damping = sc.simulation.global_damping;

@@ -49,7 +49,9 @@ void Simulation::compute_forces(double dt) {
     const ContactPower p = contacts_->compute(m, s, timer_, dt);
     e.external_work += p.machine * dt;
     e.dissipated_damping += p.damping * dt;
-    e.dissipated_friction += p.friction * dt;
+    // Spring friction stores energy in its springs: the dissipated part is its work less that.
+    e.friction_work += p.friction * dt;
+    e.dissipated_friction = e.friction_work - p.tangential_energy;
     e.elastic_contacts = p.elastic_energy;
   }
   timer_.time(Stage::Joints, [&] {

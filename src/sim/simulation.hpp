@@ -6,25 +6,13 @@
 #include <vector>
 
 #include "sim/contact_stage.hpp"
+#include "sim/simulation_unstable.hpp"
 #include "sim/joint_forces.hpp"
 #include "sim/model.hpp"
 #include "sim/stage_timer.hpp"
 #include "sim/state.hpp"
 
 namespace stemsim {
-
-/// The run became unstable (NaN or energy blow-up): exit code 3.
-class SimulationUnstable : public std::runtime_error {
- public:
-  SimulationUnstable(double time, int segment, const std::string& what)
-      : std::runtime_error(what), time_(time), segment_(segment) {}
-  double time() const { return time_; }
-  int segment() const { return segment_; }
-
- private:
-  double time_;
-  int segment_;
-};
 
 class Simulation {
  public:

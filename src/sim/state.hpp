@@ -12,7 +12,8 @@ struct EnergyLedger {
   double elastic_joints = 0.0;   // J, bond springs
   double elastic_contacts = 0.0; // J, recoverable contact energy
   double dissipated_damping = 0.0;   // J, joint + contact + global damping
-  double dissipated_friction = 0.0;  // J
+  double dissipated_friction = 0.0;  // J: friction work less what its springs store now
+  double friction_work = 0.0;        // J, work of friction on the relative motion so far
   double dissipated_plastic = 0.0;   // J
   double external_work = 0.0;        // J, gravity, point loads and machines on the stems
   double initial_total = 0.0;        // J, kinetic + elastic at t = 0

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/axis_quadrature.hpp"
 #include "sim/tube_section.hpp"
 
 namespace stemsim {
@@ -56,7 +57,7 @@ void resize_state(const Model& model, State& state) {
   state.angular_velocity.resize(n, Vec3::Zero());
   state.force.resize(n, Vec3::Zero());
   state.torque.resize(n, Vec3::Zero());
-  state.d_max.resize(n * model.stations_per_segment, 0.0);
+  state.d_max.resize(n * model.stations_per_segment, kUntouched);
   state.damaged.resize(n * model.stations_per_segment, 0);
   state.d_max_partner.resize(n * model.stations_per_segment, -1);
 }

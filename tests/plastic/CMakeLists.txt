@@ -8,7 +8,8 @@ if(TARGET stemsim_app AND TARGET stemsim)
     damage_test.cpp
     bad_parameters_test.cpp
     plastic_outputs_test.cpp
-    energy_release_warning_test.cpp)
+    energy_release_warning_test.cpp
+    crossing_history_test.cpp)
   target_link_libraries(plastic_sim_tests PRIVATE stemsim_app stemsim_test_support
     GTest::gtest_main)
   if(STEMSIM_SANITIZE)

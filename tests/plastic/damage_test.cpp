@@ -109,9 +109,12 @@ TEST_F(Damage, CrossingTheCrackDeformationSwitchesToTheDamagedCurveSet) {
   // 3. Below d_max: the damaged set's unloading branch (n_u = 3).
   const double delta3 = 1.7e-3;
   const double f3 = press(after, delta3);
-  const double d_max = after.d_max[5 * k];
-  // (d_max differs between stations by the little the stems moved in that one step)
-  EXPECT_NEAR(f3 / (damaged.force(0.5 * delta3, d_max) * contact_length), 1.0, 1e-4);
+  // (d_max differs between stations by the little the stems moved in that one step: the mean
+  // of the branch force over the history nodes under the contact, cantilever segments 4..7)
+  double mean_f3 = 0.0;
+  for (int st = 4 * k; st < 8 * k; ++st) mean_f3 += damaged.force(0.5 * delta3, after.d_max[st]);
+  mean_f3 /= 4 * k;
+  EXPECT_NEAR(f3 / (mean_f3 * contact_length), 1.0, 1e-3);
   std::printf("[measured] damage switch: intact %.4g N at d = 0.9 mm; damaged %.4g N at 1.0 mm "
               "(intact curve would give %.4g N); damaged unloading %.4g N at 0.85 mm\n",
               f1, f2, intact.force(0.5 * delta2, 0.0) * contact_length, f3);
@@ -120,13 +123,22 @@ TEST_F(Damage, CrossingTheCrackDeformationSwitchesToTheDamagedCurveSet) {
 TEST_F(Damage, CantileverThroughTheCrushedJointBendsByTheBendingFactor) {
   const Model& model = *built_.model;
   // Crush at x = 0.01 m, the joint between segments 1 and 2 (internal joint index 1), with
-  // d = 0.9 mm at the crossing: only the two stations touching that joint pass the crack.
-  const State crushed = crushed_across(0.01, 1.8e-3);
+  // d = 0.9 mm at the crossing. Crossed at 90 degrees, a point at s from the crossing deforms
+  // d(s) = (2R - sqrt(h^2 + s^2)) / 2, h = 2R - delta: it passes the crack for
+  // |s| < s_crack = sqrt((2R - 2 d_crack)^2 - h^2). History nodes (at (j + 1/2) l / k from the
+  // segment starts) well inside that get damaged, those well outside not; the stations next to
+  // the joint are inside, so only that joint is crushed.
+  const double delta = 1.8e-3, h = 2.0 * R_ - delta, crack = law_->crack_deformation();
+  const double s_crack = std::sqrt(std::pow(2.0 * R_ - 2.0 * crack, 2) - h * h);
+  const State crushed = crushed_across(0.01, delta);
   const int k = model.stations_per_segment;
+  const double spacing = 0.005 / k;  // m, segment length / k
   for (int st = 0; st < 10 * k; ++st) {
-    const bool at_joint = st == 2 * k - 1 || st == 2 * k;
-    EXPECT_EQ(crushed.damaged[st], at_joint ? 1 : 0) << "station " << st;
+    const double s = std::abs((st + 0.5) * spacing - 0.01);  // m from the crossing
+    if (s < 0.9 * s_crack) EXPECT_EQ(crushed.damaged[st], 1) << "station " << st;
+    if (s > 1.1 * s_crack) EXPECT_EQ(crushed.damaged[st], 0) << "station " << st;
   }
+  ASSERT_LT(0.5 * spacing, 0.9 * s_crack) << "the stations next to the joint must pass the crack";
   int damaged_joints = 0;
   const int cantilever_segments = model.stems[kCantilever].segment_count;
   for (const JointParams& j : model.joints) {

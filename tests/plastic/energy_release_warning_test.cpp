@@ -1,10 +1,11 @@
-// A crush past d_touch with a steep densification slope: the law's unloading branch would
-// return more energy than the loading put in (negative plastic work). The run still
-// completes, and says so: summary.json extra.warnings names the material pair and the onset.
-// A crush that stays below the onset gets no warning.
+// A crush past d_touch with a steep densification slope, where the parametric residual rule
+// would let the unloading branch return more energy than the loading put in: the law raises
+// d_p there and the run has nothing to warn about (issue 10); a crush below it neither.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -38,23 +39,35 @@ RunOutcome run(const Scenario& sc, const test::TempDir& out) {
   return run_scenario(sc, options);
 }
 
-TEST(EnergyReleaseWarning, CrushPastTheOnsetIsReported) {
+TEST(EnergyReleaseWarning, CrushPastTheOldOnsetStaysDissipativeWithoutAWarning) {
+  // d_max = 1.4 mm per contact, past d_touch = 1.25 mm, where d_p = lambda_p (d_max - d_y) would
+  // let the unloading branch store more than the loading put in. The law raises d_p there
+  // (issue 10): the plastic work W(d_max) = E_v(d_max) - f_v(d_max) (d_max - d_p) / (n_u + 1),
+  // evaluated here from the virgin curve and d_p, never falls as d_max grows, d_p is never below
+  // the rule's and never jumps; so the run has nothing to warn about.
   const test::TempDir out("energy-release");
-  // d_max = 1.4 mm per contact, past d_touch = 1.25 mm.
   const Scenario sc = crush_scenario(2.8e-3);
   const PlasticLaw law = test::scenario_law(sc, "wheat", "steel");
-  const double onset = law.curves(false).energy_release_onset(3.5e-3);  // m, up to D
-  ASSERT_LT(onset, 1.4e-3) << "the test needs a law whose onset the crush passes";
-  ASSERT_GT(onset, 1.0e-3);
+  const PlasticCurveSet& c = law.curves(false);
+  const double n = c.unload_exponent();
+  double previous_w = 0.0, previous_dp = 0.0, raised = 0.0;
+  for (int i = 1; i <= 3500; ++i) {
+    const double d = i * 1e-6;  // m, up to D = 3.5 mm
+    const double dp = c.residual(d);
+    const double rule = d > c.elastic_limit() ? c.lambda_p() * (d - c.elastic_limit()) : 0.0;
+    const double w = c.virgin().energy(d) - c.virgin().force(d) * (d - dp) / (n + 1.0);
+    EXPECT_GE(dp, rule - 1e-15) << d;
+    EXPECT_GE(w, previous_w - 1e-12 * c.virgin().energy(d)) << "plastic work falls at d_max " << d;
+    EXPECT_LT(std::abs(dp - previous_dp), 2e-6) << "d_p jumps at d_max " << d;
+    raised = std::max(raised, dp - rule);
+    previous_w = w;
+    previous_dp = dp;
+  }
+  EXPECT_GT(raised, 1e-5) << "the crush range needs the raised d_p (the test would not see it)";
   const RunOutcome r = run(sc, out);
   ASSERT_EQ(r.exit_code, 0);
-  const auto& extra = r.summary["extra"];
-  ASSERT_TRUE(extra.contains("warnings")) << extra.dump(2);
-  ASSERT_EQ(extra["warnings"].size(), 1u) << extra.dump(2);
-  const std::string w = extra["warnings"][0].get<std::string>();
-  EXPECT_EQ(w.rfind("materials.wheat.contact.steel", 0), 0u) << w;
-  EXPECT_NE(w.find(fmt::format("past {:.3g} mm", onset * 1e3)), std::string::npos) << w;
-  EXPECT_NE(w.find("plasticity.lambda_p"), std::string::npos) << w;
+  EXPECT_FALSE(r.summary["extra"].contains("warnings")) << r.summary["extra"].dump(2);
+  EXPECT_GE(r.summary["energy"]["dissipated"]["plastic"].get<double>(), 0.0);
 }
 
 TEST(EnergyReleaseWarning, CrushBelowTheOnsetIsNot) {

@@ -111,7 +111,7 @@ TEST_F(ResidualContact, CrushedStemKeepsItsLargestAndResidualDeformation) {
   }
   EXPECT_GT(c.crushed.machine_position[0], 5e-3);
   const auto [b0, b1] = test::stem_stations(*c.built.model, 1);
-  for (int st = b0; st < b1; ++st) EXPECT_EQ(c.crushed.d_max[st], 0.0) << "stem 1 untouched";
+  for (int st = b0; st < b1; ++st) EXPECT_LE(c.crushed.d_max[st], 0.0) << "stem 1 untouched";
 }
 
 TEST_F(ResidualContact, ParallelStemLaidOnTheCrushedOneMeetsTheResidualDeformation) {

@@ -274,7 +274,7 @@ TEST_F(BadInput, DistributionErrors) {
 }
 
 TEST_F(BadInput, SimulationRanges) {
-  std::string text = replace(kBase, "duration: 0.4", "duration: 0.4\n  history_stations: 17");
+  std::string text = replace(kBase, "duration: 0.4", "duration: 0.4\n  history_stations: 49");
   expect_names(error_of(text), file, line_of(text, "history_stations"),
                "simulation.history_stations");
   text = replace(kBase, "duration: 0.4", "duration: 0.4\n  time_step: soon");

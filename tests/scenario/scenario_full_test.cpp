@@ -215,7 +215,7 @@ simulation: {duration: 0.1, time_step: auto}
   EXPECT_EQ(s.stems[0].count, 1);
   EXPECT_EQ(s.stems[0].placement.type, PlacementSpec::Type::Line);
   EXPECT_TRUE(s.output.vtk);
-  EXPECT_EQ(s.simulation.history_stations, 4);
+  EXPECT_EQ(s.simulation.history_stations, 0);  // automatic: from the stem radius (model builder)
 }
 
 }  // namespace

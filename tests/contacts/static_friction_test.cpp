@@ -1,0 +1,143 @@
+// Static friction (issue 10, physics.md §3): a straw lying along the slope of a plate tilted
+// below its friction angle stays put (Cundall–Strack spring with a Coulomb cap holds it, at
+// any mass scaling); tilted above it, it slides with a = g (sin a - mu cos a).
+// The tilt is the gravity vector's: g (sin a, 0, -cos a) on the flat bottom plate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "scenario/scenario_reader.hpp"
+#include "sim/model_builder.hpp"
+#include "sim/simulation.hpp"
+#include "test_support.hpp"
+
+namespace stemsim::test {
+namespace {
+
+constexpr double kG = 9.81;   // m/s^2
+constexpr double kMu = 0.27;  // wheat on steel (the scenario's friction)
+
+/// Mean x of the stem's segment centres (m).
+double stem_x(const Simulation& sim) {
+  double x = 0.0;
+  for (const Vec3& p : sim.state().position) x += p.x();
+  return x / static_cast<double>(sim.state().position.size());
+}
+
+struct Slide {
+  double settled_x = 0.0;  // m, at t_settle
+  double x_at_t1 = 0.0, x_at_t2 = 0.0, t1 = 0.0, t2 = 0.0;
+};
+
+Simulation incline_run(double incline_deg, double mass_scaling, bool werner_haff = false) {
+  const double a = incline_deg * std::numbers::pi / 180.0;
+  std::vector<std::string> overrides = {
+      fmt::format("simulation.gravity=[{}, 0, {}]", kG * std::sin(a), -kG * std::cos(a)),
+      fmt::format("simulation.mass_scaling={}", mass_scaling)};
+  const Scenario sc = read_scenario(data_dir() / (werner_haff ? "incline-werner-haff.yaml" : "incline.yaml"),
+                                    overrides);
+  BuiltScenario built = build_scenario(sc);
+  return Simulation(built.model, std::move(built.state));
+}
+
+void run_until(Simulation& sim, double t) {
+  while (sim.state().time < t) sim.step();
+}
+
+TEST(StaticFriction, StrawOnAPlateTiltedBelowItsFrictionAngleStaysPut) {
+  // 10 deg < atan(0.27) = 15.1 deg. After 0.01 s of settling onto the plate, the straw moves
+  // less than 1 um while watched: 0.2 s at mass scaling 100, 0.02 s at 1 (the steps that take),
+  // 5 ms under the sanitizers. The Werner-Haff law creeps here (next test).
+  for (const double scaling : {1.0, 100.0}) {
+    SCOPED_TRACE("mass scaling " + std::to_string(scaling));
+    Simulation sim = incline_run(10.0, scaling);
+    const double settle = kSanitized ? 0.002 : 0.01;
+    const double watch = kSanitized ? 0.005 : (scaling == 1.0 ? 0.02 : 0.2);
+    run_until(sim, settle);
+    const double x0 = stem_x(sim);
+    run_until(sim, settle + watch);
+    EXPECT_LT(std::abs(stem_x(sim) - x0), 1e-6) << "moved " << stem_x(sim) - x0 << " m";
+  }
+}
+
+TEST(StaticFriction, WernerHaffFrictionCreepsWhereTheSpringHolds) {
+  // The same straw and tilt with the seed's viscous-limited law (no static part): it creeps at
+  // F_t / gamma_t, far more than 1 um in 0.2 s at mass scaling 100.
+  Simulation sim = incline_run(10.0, 100.0, true);
+  run_until(sim, 0.01);
+  const double x0 = stem_x(sim);
+  run_until(sim, kSanitized ? 0.015 : 0.21);
+  EXPECT_GT(std::abs(stem_x(sim) - x0), 1e-6);
+}
+
+TEST(StaticFriction, StrawOnAPlateTiltedAboveItsFrictionAngleSlidesWithTheCoulombAcceleration) {
+  // 25 deg > 15.1 deg: a = g (sin a - mu cos a) = 1.745 m/s^2, measured from three positions
+  // once sliding is steady (x = x0 + v0 t + a t^2 / 2 through them).
+  const double deg = 25.0, a = deg * std::numbers::pi / 180.0;
+  const double expected = kG * (std::sin(a) - kMu * std::cos(a));
+  Simulation sim = incline_run(deg, 100.0);
+  const double t0 = kSanitized ? 0.005 : 0.02, h = kSanitized ? 0.005 : 0.03;
+  run_until(sim, t0);
+  const double x0 = stem_x(sim), s0 = sim.state().time;
+  run_until(sim, s0 + h);
+  const double x1 = stem_x(sim), s1 = sim.state().time;
+  run_until(sim, s0 + 2.0 * h);
+  const double x2 = stem_x(sim), s2 = sim.state().time;
+  // Second divided difference of x(t): a / 2.
+  const double d01 = (x1 - x0) / (s1 - s0), d12 = (x2 - x1) / (s2 - s1);
+  const double accel = 2.0 * (d12 - d01) / (s2 - s0);
+  EXPECT_NEAR(accel, expected, 0.02 * expected);
+}
+
+}  // namespace
+}  // namespace stemsim::test
+
+namespace stemsim::test {
+namespace {
+
+// Friction belongs to the material pair (physics.md §3): one entry serves both numbering
+// orders, and two entries that disagree are refused naming both keys.
+TEST(FrictionPair, TwoSidesThatDisagreeAreExit2NamingBothKeys) {
+  TempDir dir("friction-pair");
+  const std::string base = R"(name: pair
+materials:
+  wheat:
+    wall_density: 1500
+    youngs_modulus: 5.0e9
+    contact: {barley: {model: linear, k: 1.0e5}}
+    friction: {barley: 0.2}
+  barley:
+    wall_density: 1500
+    youngs_modulus: 5.0e9
+    contact: {wheat: {model: linear, k: 1.0e5}}
+    friction: {wheat: BARLEY_MU}
+stems:
+  - {material: wheat, count: 1, length: 0.02, outer_diameter: 0.0035, wall_thickness: 0.0005,
+     segments: 4, placement: {type: line, start: [0, 0, 0], direction: [1, 0, 0]}}
+  - {material: barley, count: 1, length: 0.02, outer_diameter: 0.0035, wall_thickness: 0.0005,
+     segments: 4, placement: {type: line, start: [0, -0.01, 0.0034], direction: [0, 1, 0]}}
+simulation: {duration: 1.0e-5}
+output: {vtk: false}
+)";
+  auto scenario = [&](const std::string& mu) {
+    std::string text = base;
+    text.replace(text.find("BARLEY_MU"), 9, mu);
+    const auto file = dir / ("pair-" + mu + ".yaml");
+    write_text(file, text);
+    return file.string();
+  };
+  const CliResult agree = run_stemsim_args({"check", scenario("0.2")});
+  EXPECT_EQ(agree.exit_code, 0) << agree.err;
+  const CliResult differ = run_stemsim_args({"check", scenario("0.3")});
+  EXPECT_EQ(differ.exit_code, 2) << differ.err;
+  EXPECT_NE(differ.err.find("materials.wheat.friction.barley"), std::string::npos) << differ.err;
+  EXPECT_NE(differ.err.find("materials.barley.friction.wheat"), std::string::npos) << differ.err;
+}
+
+}  // namespace
+}  // namespace stemsim::test
