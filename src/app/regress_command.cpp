@@ -16,6 +16,7 @@
 #include "app/regress_update.hpp"
 #include "app/scenario_files.hpp"
 #include "core/input_error.hpp"
+#include "core/read_whole_file.hpp"
 #include "report/html_report.hpp"
 #include "scenario/scenario_reader.hpp"
 
@@ -23,13 +24,6 @@ namespace stemsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_all(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 ExpectationResult error_result(const ExpectSpec& x, const std::string& message) {
   ExpectationResult r;
@@ -147,7 +141,7 @@ int regress_command(const RegressCommand& cmd) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     runs[i].run_exit = ended[i].exit_code;
     runs[i].seconds = ended[i].seconds;
-    runs[i].log = read_all(runs[i].out_dir / "run.log");
+    runs[i].log = read_whole_file(runs[i].out_dir / "run.log");
     check_run(runs[i], cmd.update);
   }
 

@@ -3,34 +3,9 @@
 #include <fmt/format.h>
 
 #include "core/atomic_file.hpp"
+#include "core/markup_escape.hpp"
 
 namespace stemsim {
-namespace {
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      case '\n': out += "&#10;"; break;
-      default:
-        // XML 1.0 allows no other control characters.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') {
-          out += '?';
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 std::string format_junit(const std::vector<RegressRun>& runs) {
   int tests = 0, failures = 0, errors = 0;
   double time = 0.0;
@@ -45,14 +20,14 @@ std::string format_junit(const std::vector<RegressRun>& runs) {
                      "errors=\"{}\" time=\"{:.3f}\">\n",
                      tests, failures, errors, time);
   for (const RegressRun& r : runs) {
-    const std::string suite = xml_escape(r.scenario.name);
+    const std::string suite = markup_escape(r.scenario.name);
     out += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"{}\" "
                        "time=\"{:.3f}\" file=\"{}\">\n",
                        suite, r.results.size(), count_failed(r), count_errors(r), r.seconds,
-                       xml_escape(r.file.string()));
+                       markup_escape(r.file.string()));
     for (const ExpectationResult& x : r.results) {
       out += fmt::format("    <testcase classname=\"{}\" name=\"{}\" time=\"0\"", suite,
-                         xml_escape(x.name));
+                         markup_escape(x.name));
       if (x.passed) {
         out += "/>\n";
         continue;
@@ -60,11 +35,11 @@ std::string format_junit(const std::vector<RegressRun>& runs) {
       const char* tag = x.error ? "error" : "failure";
       out += fmt::format(">\n      <{} message=\"{}\" type=\"{}\">expected: {}&#10;got: {}&#10;"
                          "tolerance: {}</{}>\n    </testcase>\n",
-                         tag, xml_escape(x.message), x.error ? "error" : "expectation",
-                         xml_escape(x.expected), xml_escape(x.error ? x.message : x.got),
-                         xml_escape(x.tolerance), tag);
+                         tag, markup_escape(x.message), x.error ? "error" : "expectation",
+                         markup_escape(x.expected), markup_escape(x.error ? x.message : x.got),
+                         markup_escape(x.tolerance), tag);
     }
-    if (!r.log.empty()) out += fmt::format("    <system-out>{}</system-out>\n", xml_escape(r.log));
+    if (!r.log.empty()) out += fmt::format("    <system-out>{}</system-out>\n", markup_escape(r.log));
     out += "  </testsuite>\n";
   }
   out += "</testsuites>\n";

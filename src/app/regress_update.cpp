@@ -9,18 +9,12 @@
 
 #include "app/yaml_inplace_edit.hpp"
 #include "core/atomic_file.hpp"
+#include "core/read_whole_file.hpp"
 
 namespace stemsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_all(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 nlohmann::json read_summary(const RegressRun& run) {
   std::ifstream in(run.out_dir / "summary.json");
@@ -31,7 +25,7 @@ std::string curve_change(const ExpectSpec& x, const CsvTable* sensors) {
   const CurvePair c = load_curves(x, sensors, true);
   const std::string text = format_two_columns(x.x, c.run_x, x.curve, c.run_y);
   const std::string rel = fs::path(x.reference).filename().string();
-  if (fs::exists(x.reference) && read_all(x.reference) == text) return "";
+  if (fs::exists(x.reference) && read_whole_file(x.reference) == text) return "";
   std::string was = "none";
   if (!c.ref_x.empty()) {
     const CurveComparison cmp = compare_curve(c.run_x, c.run_y, c.ref_x, c.ref_y);

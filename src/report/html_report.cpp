@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/atomic_file.hpp"
+#include "core/markup_escape.hpp"
 #include "report/report_assets.hpp"
 
 namespace stemsim {
@@ -10,35 +11,21 @@ namespace {
 
 using nlohmann::json;
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string text_of(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
 std::string table_html(const json& table) {
   std::string out = "<table class=\"results\" id=\"results\">\n<thead><tr>";
-  for (const json& c : table.value("columns", json::array())) out += "<th>" + escape(text_of(c)) + "</th>";
+  for (const json& c : table.value("columns", json::array())) out += "<th>" + markup_escape(text_of(c)) + "</th>";
   out += "</tr></thead>\n<tbody>\n";
   const json& rows = table.value("rows", json::array());
   for (const json& row : rows) {
     const std::string status = row.value("status", "");
-    out += fmt::format("<tr class=\"result {}\" data-status=\"{}\">", escape(status), escape(status));
+    out += fmt::format("<tr class=\"result {}\" data-status=\"{}\">", markup_escape(status), markup_escape(status));
     const json& cells = row.value("cells", json::array());
     const std::size_t status_column = table.value("status_column", cells.size() - 1);
     for (std::size_t i = 0; i < cells.size(); ++i) {
-      out += i == status_column && !status.empty() ? fmt::format("<td class=\"status-{}\">", escape(status)) : "<td>";
-      out += escape(text_of(cells[i])) + "</td>";
+      out += i == status_column && !status.empty() ? fmt::format("<td class=\"status-{}\">", markup_escape(status)) : "<td>";
+      out += markup_escape(text_of(cells[i])) + "</td>";
     }
     out += "</tr>\n";
   }
@@ -63,16 +50,16 @@ std::string script_safe(const std::string& s) {
 
 std::string html_report(const json& data) {
   std::string body;
-  body += "<h1>" + escape(data.value("title", "stemsim report")) + "</h1>\n";
+  body += "<h1>" + markup_escape(data.value("title", "stemsim report")) + "</h1>\n";
   if (data.contains("subtitle"))
-    body += "<p class=\"subtitle\">" + escape(data.value("subtitle", "")) + "</p>\n";
+    body += "<p class=\"subtitle\">" + markup_escape(data.value("subtitle", "")) + "</p>\n";
   if (data.contains("table")) body += table_html(data["table"]);
   int plot_index = 0;
   for (const json& s : data.value("sections", json::array())) {
     const std::string status = s.value("status", "");
-    body += fmt::format("<section class=\"{}\"><h2>{}</h2>\n", escape(status),
-                        escape(s.value("title", "")));
-    if (s.contains("note")) body += "<p class=\"note\">" + escape(s.value("note", "")) + "</p>\n";
+    body += fmt::format("<section class=\"{}\"><h2>{}</h2>\n", markup_escape(status),
+                        markup_escape(s.value("title", "")));
+    if (s.contains("note")) body += "<p class=\"note\">" + markup_escape(s.value("note", "")) + "</p>\n";
     body += "<div class=\"plots\">\n";
     for (std::size_t p = 0; p < s.value("plots", json::array()).size(); ++p) {
       body += fmt::format("<svg class=\"plot\" data-plot=\"{}\" width=\"460\" height=\"300\" "
@@ -86,7 +73,7 @@ std::string html_report(const json& data) {
       "<style>{}</style>\n</head>\n<body>\n{}<noscript>The plots need JavaScript.</noscript>\n"
       "<script type=\"application/json\" id=\"report-data\">{}</script>\n<script>{}</script>\n"
       "</body>\n</html>\n",
-      escape(data.value("title", "stemsim report")), report_assets::kStyle, body,
+      markup_escape(data.value("title", "stemsim report")), report_assets::kStyle, body,
       script_safe(data.dump(-1, ' ', false, json::error_handler_t::replace)),
       report_assets::kScript);
 }
