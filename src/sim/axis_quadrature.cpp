@@ -42,14 +42,6 @@ double quadratic_min(double A, double B, double C, double lo, double hi) {
   return best;
 }
 
-bool is_first_of_stem(const Model& model, int segment) {
-  return model.segments.index_in_stem[segment] == 0;
-}
-bool is_last_of_stem(const Model& model, int segment) {
-  return model.segments.index_in_stem[segment] ==
-         model.stems[model.segments.stem[segment]].segment_count - 1;
-}
-
 /// The pieces of [lo, hi] between the history nodes of `segment` (and lo, hi), each with its
 /// 2-point Gauss nodes: calls emit(s, weight) in increasing s.
 template <class Emit>

@@ -135,8 +135,12 @@ TEST_F(Damage, CantileverThroughTheCrushedJointBendsByTheBendingFactor) {
   const double spacing = 0.005 / k;  // m, segment length / k
   for (int st = 0; st < 10 * k; ++st) {
     const double s = std::abs((st + 0.5) * spacing - 0.01);  // m from the crossing
-    if (s < 0.9 * s_crack) EXPECT_EQ(crushed.damaged[st], 1) << "station " << st;
-    if (s > 1.1 * s_crack) EXPECT_EQ(crushed.damaged[st], 0) << "station " << st;
+    if (s < 0.9 * s_crack) {
+      EXPECT_EQ(crushed.damaged[st], 1) << "station " << st;
+    }
+    if (s > 1.1 * s_crack) {
+      EXPECT_EQ(crushed.damaged[st], 0) << "station " << st;
+    }
   }
   ASSERT_LT(0.5 * spacing, 0.9 * s_crack) << "the stations next to the joint must pass the crack";
   int damaged_joints = 0;
