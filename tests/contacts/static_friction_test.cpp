@@ -67,12 +67,20 @@ TEST(StaticFriction, StrawOnAPlateTiltedBelowItsFrictionAngleStaysPut) {
 
 TEST(StaticFriction, WernerHaffFrictionCreepsWhereTheSpringHolds) {
   // The same straw and tilt with the seed's viscous-limited law (no static part): it creeps at
-  // F_t / gamma_t, far more than 1 um in 0.2 s at mass scaling 100.
-  Simulation sim = incline_run(10.0, 100.0, true);
-  run_until(sim, 0.01);
-  const double x0 = stem_x(sim);
-  run_until(sim, kSanitized ? 0.015 : 0.21);
-  EXPECT_GT(std::abs(stem_x(sim) - x0), 1e-6);
+  // F_t / gamma_t (~30 um/s here at mass scaling 100), while the spring holds it: over the same
+  // window (0.2 s; 5 ms under the sanitizers) the Werner-Haff straw moves more than 1 um
+  // (20 nm) and more than 10 times the other.
+  const double settle = 0.01, window = kSanitized ? 0.005 : 0.2;
+  double moved[2] = {0.0, 0.0};
+  for (int werner_haff = 0; werner_haff < 2; ++werner_haff) {
+    Simulation sim = incline_run(10.0, 100.0, werner_haff == 1);
+    run_until(sim, settle);
+    const double x0 = stem_x(sim);
+    run_until(sim, settle + window);
+    moved[werner_haff] = std::abs(stem_x(sim) - x0);
+  }
+  EXPECT_GT(moved[1], kSanitized ? 2e-8 : 1e-6) << "Werner-Haff moved " << moved[1] << " m";
+  EXPECT_GT(moved[1], 10.0 * moved[0]) << "spring " << moved[0] << " m, Werner-Haff " << moved[1] << " m";
 }
 
 TEST(StaticFriction, StrawOnAPlateTiltedAboveItsFrictionAngleSlidesWithTheCoulombAcceleration) {
