@@ -61,6 +61,7 @@ class PlasticOutputs : public ::testing::Test {
     // Sanitized build: 100x the mass scaling, 10x the time step.
     if (test::kSanitized) overrides.push_back("simulation.mass_scaling=1.0e4");
     scenario_ = test::load_scenario("machines/plate-press/single-stem-plate.yaml", overrides);
+    scenario_.expect.clear();  // the shipped expectations are for the shipped stroke, not this crush
     RunOptions options;
     options.out_dir = out_;
     options.quiet = true;
