@@ -28,7 +28,7 @@ SimulationSpec read_simulation(const YamlValue& value) {
   if (const auto g = m.optional("gravity")) s.gravity = g->vec3();
   s.global_damping = m.number_or("global_damping", Range::non_negative(), 0.0);
   if (const auto seed = m.optional("seed")) s.seed = seed->unsigned_integer();
-  if (const auto h = m.optional("history_stations")) s.history_stations = h->integer(1, 48);
+  if (const auto h = m.optional("history_stations")) s.history_stations = h->integer(1, SimulationSpec::kMaxHistoryStations);
   return s;
 }
 

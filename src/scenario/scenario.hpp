@@ -208,6 +208,7 @@ struct SimulationSpec {
   Vec3 gravity = Vec3::Zero();  // m/s^2
   double global_damping = 0.0;  // 1/s
   std::uint64_t seed = 1;
+  static constexpr int kMaxHistoryStations = 48;
   int history_stations = 0;     // plastic history nodes per segment; 0 = automatic
                                 // (spacing at most a quarter of the radius, >= 4)
 };

@@ -100,31 +100,21 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
   const double A2 = w_perp.squaredNorm(), B2 = r_perp.dot(w_perp);
   const double C2 = r_perp.squaredNorm() - reach * reach;
 
-  struct Region {
-    double lo, hi;
-  };
-  std::array<Region, 3> regions;
-  int region_count = 0;
-  // s where the foot t(s) = t0 + s wu on y's line lies before 0, within [0, l_y], past l_y.
-  double s_enter = -1e300, s_leave = 1e300;  // the side interval (before clipping to [0, l_x])
-  bool side_possible = true;
+  // The foot t(s) = t0 + s wu on y's line must lie within [0, l_y] (feet past an end belong
+  // to the next segment of the chain), and the axis distance below the reach.
+  double lo = 0.0, hi = X.length;
   if (std::abs(wu) > 1e-15) {
-    s_enter = -t0 / wu;
-    s_leave = (Y.length - t0) / wu;
+    double s_enter = -t0 / wu, s_leave = (Y.length - t0) / wu;
     if (s_enter > s_leave) std::swap(s_enter, s_leave);
+    lo = std::max(lo, s_enter);
+    hi = std::min(hi, s_leave);
   } else if (t0 < 0.0 || t0 > Y.length) {
-    side_possible = false;
+    return;
   }
-  if (side_possible) {
-    double lo = std::max(0.0, s_enter), hi = std::min(X.length, s_leave);
-    // A sliver (parallel segments whose feet only meet at a shared end, up to rounding) is no
-    // contact: its points would have ~0 weight but still write the full overlap into history.
-    if (hi - lo > 1e-9 * X.length && clip_quadratic(A2, B2, C2, lo, hi)) {
-      regions[region_count++] = {lo, hi};
-      q.deepest = std::max(q.deepest, reach - std::sqrt(std::max(0.0, quadratic_min(A2, B2, C2, lo, hi) + reach * reach)));
-    }
-  }
-  if (region_count == 0) return;
+  // A sliver (parallel segments whose feet only meet at a shared end, up to rounding) is no
+  // contact: its points would have ~0 weight but still write the full overlap into history.
+  if (hi - lo <= 1e-9 * X.length || !clip_quadratic(A2, B2, C2, lo, hi)) return;
+  q.deepest = std::max(q.deepest, reach - std::sqrt(std::max(0.0, quadratic_min(A2, B2, C2, lo, hi) + reach * reach)));
 
   // The partner's history is read at the point corresponding to s on its own axis: at the same
   // distance from the closest approach of the two lines (s*, t*), on the side the axes run to
@@ -139,46 +129,43 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
   run.side = static_cast<std::uint8_t>(side);
   run.segment = x;
   run.first = q.count;
-  run.lo = regions[0].lo;
-  run.hi = regions[region_count - 1].hi;
+  run.lo = lo;
+  run.hi = hi;
   const auto run_index = static_cast<std::uint8_t>(q.run_count++);
-  for (int r = 0; r < region_count; ++r) {
-    const Region& region = regions[r];
-    const double share = 0.5;  // every point is integrated along both axes
-    for_each_gauss_point(model, x, region.lo, region.hi, [&](double s, double weight) {
-      if (q.count >= AxisQuadrature::kMaxPoints) return;
-      const Vec3 p = X.start + s * X.direction;
-      double t = 0.0;
-      Vec3 pb;
-      t = std::clamp(t0 + s * wu, 0.0, Y.length);
-      pb = Y.start + t * Y.direction;
-      const double t_history = parallel ? t0 + s * wu : t_star + mirror * (s - s_star);
-      const Vec3 gap = p - pb;
-      const double dist = gap.norm();
-      const double overlap = reach - dist;
-      if (overlap <= 0.0 || dist <= 1e-300) return;
-      AxisPoint& pt = q.points[q.count++];
-      pt.weight = weight * share;
-      pt.overlap = overlap;
-      pt.s = s;
-      pt.run = run_index;
-      pt.partner_rigid = false;
-      if (side == 0) {
-        pt.normal = gap * (1.0 / dist);
-        pt.point_a = p;
-        pt.point_b = pb;
-        pt.hist_a = history_at(model, x, s);
-        pt.hist_b = history_at(model, y, t_history);
-      } else {
-        pt.normal = gap * (-1.0 / dist);
-        pt.point_a = pb;
-        pt.point_b = p;
-        pt.hist_a = history_at(model, y, t_history);
-        pt.hist_b = history_at(model, x, s);
-      }
-    });
-  }
+  for_each_gauss_point(model, x, lo, hi, [&](double s, double weight) {
+    if (q.count >= AxisQuadrature::kMaxPoints) return;
+    const Vec3 p = X.start + s * X.direction;
+    const double t = std::clamp(t0 + s * wu, 0.0, Y.length);
+    const Vec3 pb = Y.start + t * Y.direction;
+    const double t_history = parallel ? t0 + s * wu : t_star + mirror * (s - s_star);
+    const Vec3 gap = p - pb;
+    const double dist = gap.norm();
+    const double overlap = reach - dist;
+    if (overlap <= 0.0 || dist <= 1e-300) return;
+    AxisPoint& pt = q.points[q.count++];
+    pt.weight = 0.5 * weight;  // every point is integrated along both axes
+    pt.overlap = overlap;
+    pt.s = s;
+    pt.run = run_index;
+    if (side == 0) {
+      pt.normal = gap * (1.0 / dist);
+      pt.point_a = p;
+      pt.point_b = pb;
+      pt.hist_a = history_at(model, x, s);
+      pt.hist_b = history_at(model, y, t_history);
+    } else {
+      pt.normal = gap * (-1.0 / dist);
+      pt.point_a = pb;
+      pt.point_b = p;
+      pt.hist_a = history_at(model, y, t_history);
+      pt.hist_b = history_at(model, x, s);
+    }
+  });
   run.last = q.count;
+  if (run.last == run.first) {
+    --q.run_count;
+    return;
+  }
   // Edges: where the overlap with the partner segment (closed, caps included) vanishes; a run
   // end cut by the segment's end or by the partner's inner joint is no edge.
   auto overlap_at = [&](double s) {
@@ -188,9 +175,7 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
   };
   run.lo_edge = overlap_at(run.lo) <= 1e-9 * reach;
   run.hi_edge = overlap_at(run.hi) <= 1e-9 * reach;
-  run.lo_out_node = run.hi_out_node = -1;
   mark_outside_nodes(model, run, overlap_at);
-  if (run.last == run.first) --q.run_count;
 }
 
 /// True when both axis-end queries found the inside of the same triangle and every near
@@ -326,7 +311,6 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     p.hist_b = HistoryAt{};
     p.s = s;
     p.run = 0;
-    p.partner_rigid = true;
     q.deepest = std::max(q.deepest, overlap);
   };
 
@@ -353,7 +337,6 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     run.hi = hi;
     run.lo_edge = lo > 0.0;
     run.hi_edge = hi < A.length;
-    run.lo_out_node = run.hi_out_node = -1;
     mark_outside_nodes(model, run, [&](double s) { return R - h0 - s * slope; });
     for_each_gauss_point(model, segment, lo, hi, [&](double s, double weight) {
       const Vec3 p = start_local + s * dir_local;
@@ -408,7 +391,6 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     });
   }
   run.last = q.count;
-  run.lo_out_node = run.hi_out_node = -1;
   if (started) mark_outside_nodes(model, run, overlap_at);
   if (q.count > 0) q.run_count = 1;
 }

@@ -44,7 +44,7 @@ struct HistoryAt {
 /// HistoryAt for the point s (m from the segment's start) of a segment's axis.
 HistoryAt history_at(const Model& model, int segment, double s);
 /// Most history nodes per segment (scenario simulation.history_stations).
-inline constexpr int kMaxHistoryNodes = 48;
+inline constexpr int kMaxHistoryNodes = SimulationSpec::kMaxHistoryStations;
 /// The d_max of a history node that no contact has reached yet (m): below any signed
 /// deformation a contact writes.
 inline constexpr double kUntouched = -1.0;
@@ -66,8 +66,6 @@ struct AxisPoint {
   HistoryAt hist_b;             // b's history at point_b (stem pairs; lo = -1 for a mesh)
   double s = 0.0;               // m along the run's own axis (history writes)
   std::uint8_t run = 0;         // index into AxisQuadrature::runs
-  bool partner_rigid = false;   // the partner does not deform (a machine mesh): the run's own
-                                // stem takes the whole overlap
 };
 
 /// The points of one integration direction, in increasing s along the run's own axis.

@@ -103,23 +103,15 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
     const AxisPoint& p = q.points[i];
     side_a.at(state, law_a, p.hist_a);
     double f = 0.0, k = 0.0, e = 0.0;  // N/m, N/m^2, J/m
-    const bool along_b = q.runs[p.run].side == 1;
-    if (law_b == nullptr || (p.partner_rigid && !along_b)) {
-      // Plate / mesh, or b touched with its stem end: a takes the whole deformation.
+    if (law_b == nullptr) {
+      // Plate / mesh: the stem takes the whole deformation.
       const PlasticCurveSet::State s = side_a.curves->evaluate(p.overlap, side_a.branch);
       f = s.force;
       k = s.slope;
       e = s.energy;
       own[i] = p.overlap;
-    } else if (p.partner_rigid) {
-      // a touched with its stem end, along b's axis: b takes the whole deformation.
-      side_b.at(state, *law_b, p.hist_b);
-      const PlasticCurveSet::State s = side_b.curves->evaluate(p.overlap, side_b.branch);
-      f = s.force;
-      k = s.slope;
-      e = s.energy;
-      own[i] = p.overlap;
     } else {
+      const bool along_b = q.runs[p.run].side == 1;
       // Stem pair: the overlap is shared in series, f_a(d_a) = f_b(d_b), d_a + d_b = delta;
       // the series stiffness k_a k_b / (k_a + k_b).
       side_b.at(state, *law_b, p.hist_b);
@@ -179,13 +171,6 @@ NormalSums point_law_force(const PointLaw& law, const AxisQuadrature& q,
 
 }  // namespace
 
-namespace {
-void evaluate_contact_forces(const Model& model, const State& state, int a,
-                             const PartnerMotion& partner, const ContactLaws& laws,
-                             const AxisQuadrature& q, double dt, const Vec3& carried, Vec3* spring,
-                             ContactResult& out, std::vector<HistoryCandidate>& history);
-}  // namespace
-
 ContactLaws stem_pair_laws(const Model& model, const ContactMatrix& matrix, int a, int b) {
   const int sa = model.segments.stem[a], sb = model.segments.stem[b];
   ContactLaws laws;
@@ -225,22 +210,10 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
                       const ContactLaws& laws, const AxisQuadrature& q, double dt, Vec3* spring,
                       ContactResult& out, std::vector<HistoryCandidate>& history) {
   out = ContactResult{};
-  if (spring != nullptr) {
-    // Dropped unless this evaluation carries it on (a contact that ends loses its history).
-    const Vec3 carried = *spring;
-    *spring = Vec3::Zero();
-    evaluate_contact_forces(model, state, a, partner, laws, q, dt, carried, spring, out, history);
-  } else {
-    evaluate_contact_forces(model, state, a, partner, laws, q, dt, Vec3::Zero(), nullptr, out, history);
-  }
-}
-
-namespace {
-
-void evaluate_contact_forces(const Model& model, const State& state, int a,
-                             const PartnerMotion& partner, const ContactLaws& laws,
-                             const AxisQuadrature& q, double dt, const Vec3& carried, Vec3* spring,
-                             ContactResult& out, std::vector<HistoryCandidate>& history) {
+  // The spring force the contact carried; dropped unless the friction below carries it on (a
+  // contact that ends, or carries no normal force, loses its friction history).
+  const Vec3 carried = spring != nullptr ? *spring : Vec3::Zero();
+  if (spring != nullptr) *spring = Vec3::Zero();
   if (q.count == 0 || laws.a == nullptr || !laws.a->law) return;
   std::array<double, AxisQuadrature::kMaxPoints> point_force;  // N per point, [0, q.count) set by the law
 
@@ -371,7 +344,5 @@ void evaluate_contact_forces(const Model& model, const State& state, int a,
     out.torque_b += (contact - partner.reference).cross(-force);
   }
 }
-
-}  // namespace
 
 }  // namespace stemsim

@@ -110,11 +110,14 @@ TEST_F(Damage, CrossingTheCrackDeformationSwitchesToTheDamagedCurveSet) {
   const double delta3 = 1.7e-3;
   const double f3 = press(after, delta3);
   // (d_max differs between stations by the little the stems moved in that one step: the mean
-  // of the branch force over the history nodes under the contact, cantilever segments 4..7)
+  // of the branch force over the history nodes under the contact, cantilever segments 4..7.
+  // The solver integrates d_max interpolated between the nodes of both stems, so the node mean
+  // is that integral only to 3.2e-4 here: hence 1e-3, where one station's d_max was compared
+  // to 1e-4 when every point read its station's value.)
   double mean_f3 = 0.0;
   for (int st = 4 * k; st < 8 * k; ++st) mean_f3 += damaged.force(0.5 * delta3, after.d_max[st]);
   mean_f3 /= 4 * k;
-  EXPECT_NEAR(f3 / (mean_f3 * contact_length), 1.0, 1e-3);
+  EXPECT_NEAR(f3 / (mean_f3 * contact_length), 1.0, 1e-3) << f3 / (mean_f3 * contact_length) - 1.0;
   std::printf("[measured] damage switch: intact %.4g N at d = 0.9 mm; damaged %.4g N at 1.0 mm "
               "(intact curve would give %.4g N); damaged unloading %.4g N at 0.85 mm\n",
               f1, f2, intact.force(0.5 * delta2, 0.0) * contact_length, f3);
