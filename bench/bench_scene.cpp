@@ -3,7 +3,7 @@
 #include <set>
 
 #include "scenario/scenario_reader.hpp"
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 
 namespace stemsim::bench {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "scenario/scenario.hpp"
-#include "sim/contact_matrix.hpp"
+#include "contact_stage/contact_matrix.hpp"
 #include "sim/model_builder.hpp"
 
 namespace stemsim::bench {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "bullet_narrowphase.hpp"
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 
 namespace stemsim::bench {
 

@@ -5,8 +5,8 @@
 // filtered), moved from one state to another, with btDbvtBroadphase::m_deferedcollide false
 // (Bullet's default: every setAabb runs a tree query for its proxy) and true (one tree-tree
 // pass in calculateOverlappingPairs).
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim::bench {
 

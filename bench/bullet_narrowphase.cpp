@@ -10,7 +10,7 @@
 #include <memory>
 #include <unordered_set>
 
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 
 namespace stemsim::bench {
 

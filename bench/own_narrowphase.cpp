@@ -5,10 +5,10 @@
 #include <limits>
 #include <memory>
 
-#include "sim/axis_quadrature.hpp"
-#include "sim/contact_evaluation.hpp"
-#include "sim/link_mesh_bvh.hpp"
-#include "sim/machine_model.hpp"
+#include "contact_stage/axis_quadrature.hpp"
+#include "contact_stage/contact_evaluation.hpp"
+#include "collision/link_mesh_bvh.hpp"
+#include "model/machine_model.hpp"
 
 namespace stemsim::bench {
 

@@ -5,10 +5,10 @@
 // (sim/contact_evaluation.hpp) exactly as sim/contact_stage.cpp does them, timed apart.
 #include <vector>
 
-#include "sim/broadphase.hpp"
-#include "sim/contact_matrix.hpp"
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "collision/broadphase.hpp"
+#include "contact_stage/contact_matrix.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim::bench {
 

@@ -8,7 +8,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "sim/broadphase.hpp"
+#include "collision/broadphase.hpp"
 #include "sim/simulation.hpp"
 
 namespace stemsim::bench {

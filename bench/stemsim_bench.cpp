@@ -19,7 +19,7 @@
 #include "bullet_narrowphase.hpp"
 #include "own_narrowphase.hpp"
 #include "scenario/scenario_reader.hpp"
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 #include "sim/simulation.hpp"
 #include "stage_figures.hpp"
 

@@ -7,7 +7,7 @@
 #include "app/run_scenario.hpp"
 #include "core/input_error.hpp"
 #include "scenario/scenario_reader.hpp"
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 #include "sim/model_builder.hpp"
 
 namespace stemsim {

@@ -8,7 +8,7 @@
 #include <variant>
 
 #include "contact/plastic_law.hpp"
-#include "sim/contact_matrix.hpp"
+#include "contact_stage/contact_matrix.hpp"
 
 namespace stemsim {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

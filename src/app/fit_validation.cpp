@@ -11,7 +11,7 @@
 #include "core/atomic_file.hpp"
 #include "core/input_error.hpp"
 #include "scenario/scenario_reader.hpp"
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/simulation.hpp"
 

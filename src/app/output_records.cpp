@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 
 namespace stemsim {
 

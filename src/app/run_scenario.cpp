@@ -15,10 +15,10 @@
 #include "output/summary_json.hpp"
 #include "output/svg_plot.hpp"
 #include "output/vtk_series.hpp"
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/simulation.hpp"
-#include "sim/stem_builder.hpp"
+#include "stems/stem_builder.hpp"
 #include "core/input_error.hpp"
 
 namespace stemsim {

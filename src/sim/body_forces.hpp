@@ -1,7 +1,7 @@
 #pragma once
 // Forces that act on single segments: gravity, constant point loads, global damping.
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

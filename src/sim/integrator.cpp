@@ -1,7 +1,7 @@
 #include "core/parallel.hpp"
 #include "sim/integrator.hpp"
 
-#include "sim/rotation.hpp"
+#include "model/rotation.hpp"
 
 namespace stemsim {
 

@@ -4,8 +4,8 @@
 // omega = R I^-1 R^T L; the orientation is advanced by the exact exponential map
 // q <- exp(omega dt) q. With internal forces in action-reaction pairs this conserves the
 // total angular momentum to round-off.
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

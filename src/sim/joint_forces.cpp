@@ -1,7 +1,7 @@
 #include "core/parallel.hpp"
 #include "sim/joint_forces.hpp"
 
-#include "sim/rotation.hpp"
+#include "model/rotation.hpp"
 
 namespace stemsim {
 

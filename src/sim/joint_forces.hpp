@@ -2,8 +2,8 @@
 // Bending, torsion and tensile spring-dampers of stem joints and supports (physics.md §1).
 #include <vector>
 
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

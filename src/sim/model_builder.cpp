@@ -5,12 +5,12 @@
 #include <fmt/format.h>
 
 #include "core/input_error.hpp"
-#include "sim/axis_quadrature.hpp"
+#include "stems/history_nodes.hpp"
 #include "sim/integrator.hpp"
 #include "sim/stable_time_step.hpp"
-#include "sim/stem_builder.hpp"
-#include "sim/stem_placement.hpp"
-#include "sim/model_extensions.hpp"
+#include "stems/stem_builder.hpp"
+#include "stems/stem_placement.hpp"
+#include "contact_stage/contact_setup.hpp"
 
 namespace stemsim {
 

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "scenario/scenario.hpp"
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

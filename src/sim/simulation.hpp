@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "sim/contact_stage.hpp"
-#include "sim/simulation_unstable.hpp"
+#include "contact_stage/contact_stage.hpp"
+#include "model/simulation_unstable.hpp"
 #include "sim/joint_forces.hpp"
-#include "sim/model.hpp"
-#include "sim/stage_timer.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/stage_timer.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

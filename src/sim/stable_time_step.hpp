@@ -2,7 +2,7 @@
 // Stable explicit time step from the stiffest springs (physics.md §5).
 #include <vector>
 
-#include "sim/model.hpp"
+#include "model/model.hpp"
 
 namespace stemsim {
 

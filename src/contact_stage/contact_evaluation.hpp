@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/axis_quadrature.hpp"
-#include "sim/contact_matrix.hpp"
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "contact_stage/axis_quadrature.hpp"
+#include "contact_stage/contact_matrix.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

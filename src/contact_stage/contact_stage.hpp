@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/model.hpp"
-#include "sim/stage_timer.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/stage_timer.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

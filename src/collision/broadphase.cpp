@@ -1,4 +1,4 @@
-#include "sim/broadphase.hpp"
+#include "collision/broadphase.hpp"
 
 #include <BulletCollision/BroadphaseCollision/btDbvt.h>
 
@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "core/parallel.hpp"
-#include "sim/tree_pair_search.hpp"
+#include "collision/tree_pair_search.hpp"
 
 namespace stemsim {
 

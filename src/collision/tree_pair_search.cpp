@@ -1,4 +1,4 @@
-#include "sim/tree_pair_search.hpp"
+#include "collision/tree_pair_search.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "sim/stem_placement.hpp"
+#include "stems/stem_placement.hpp"
 
 #include <algorithm>
 #include <cmath>

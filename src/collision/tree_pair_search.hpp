@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "sim/broadphase.hpp"
-#include "sim/model.hpp"
+#include "collision/broadphase.hpp"
+#include "model/model.hpp"
 
 namespace stemsim {
 

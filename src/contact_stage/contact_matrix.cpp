@@ -1,4 +1,4 @@
-#include "sim/contact_matrix.hpp"
+#include "contact_stage/contact_matrix.hpp"
 
 #include <algorithm>
 #include <cmath>

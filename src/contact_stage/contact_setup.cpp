@@ -8,9 +8,9 @@
 
 #include "core/input_error.hpp"
 #include "machine/urdf_machine.hpp"
-#include "sim/contact_matrix.hpp"
-#include "sim/machine_model.hpp"
-#include "sim/model_extensions.hpp"
+#include "contact_stage/contact_matrix.hpp"
+#include "model/machine_model.hpp"
+#include "contact_stage/contact_setup.hpp"
 
 namespace stemsim {
 

@@ -1,10 +1,10 @@
-#include "sim/stem_builder.hpp"
+#include "stems/stem_builder.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sim/axis_quadrature.hpp"
-#include "sim/tube_section.hpp"
+#include "stems/history_nodes.hpp"
+#include "stems/tube_section.hpp"
 
 namespace stemsim {
 

@@ -1,4 +1,4 @@
-#include "sim/link_mesh_bvh.hpp"
+#include "collision/link_mesh_bvh.hpp"
 
 #include <btBulletCollisionCommon.h>
 

@@ -1,4 +1,4 @@
-#include "sim/contact_evaluation.hpp"
+#include "contact_stage/contact_evaluation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "contact/friction.hpp"
 #include "contact/series_split.hpp"
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 
 namespace stemsim {
 

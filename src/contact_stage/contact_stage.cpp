@@ -1,4 +1,4 @@
-#include "sim/contact_stage.hpp"
+#include "contact_stage/contact_stage.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,13 +7,13 @@
 #include <fmt/format.h>
 
 #include "core/parallel.hpp"
-#include "sim/axis_quadrature.hpp"
-#include "sim/broadphase.hpp"
-#include "sim/contact_evaluation.hpp"
-#include "sim/contact_matrix.hpp"
-#include "sim/link_mesh_bvh.hpp"
-#include "sim/machine_model.hpp"
-#include "sim/simulation_unstable.hpp"
+#include "contact_stage/axis_quadrature.hpp"
+#include "collision/broadphase.hpp"
+#include "contact_stage/contact_evaluation.hpp"
+#include "contact_stage/contact_matrix.hpp"
+#include "collision/link_mesh_bvh.hpp"
+#include "model/machine_model.hpp"
+#include "model/simulation_unstable.hpp"
 
 namespace stemsim {
 

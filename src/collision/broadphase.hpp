@@ -16,8 +16,8 @@
 
 #include <Eigen/Geometry>
 
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "scenario/scenario.hpp"
-#include "sim/stem_builder.hpp"
+#include "stems/stem_builder.hpp"
 
 namespace stemsim {
 

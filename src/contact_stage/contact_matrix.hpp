@@ -10,7 +10,7 @@
 
 #include "contact/normal_model.hpp"
 #include "scenario/scenario.hpp"
-#include "sim/model.hpp"
+#include "model/model.hpp"
 
 namespace stemsim {
 

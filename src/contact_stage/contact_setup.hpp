@@ -3,8 +3,8 @@
 #include <vector>
 
 #include "scenario/scenario.hpp"
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

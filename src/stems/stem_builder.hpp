@@ -2,8 +2,8 @@
 // Builds the segments and joints of one stem from its sampled properties (physics.md §1).
 #include "core/vec.hpp"
 #include "scenario/scenario.hpp"
-#include "sim/model.hpp"
-#include "sim/state.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace stemsim {
 

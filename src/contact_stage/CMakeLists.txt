@@ -1,0 +1,10 @@
+# The contact stage of a step (physics.md §2-4): exact contact geometry and line quadrature along
+# segment axes, the material-pair matrix, and the evaluation of the laws and friction into forces.
+add_library(stemsim_contact_stage STATIC
+  axis_quadrature.cpp
+  contact_evaluation.cpp
+  contact_matrix.cpp
+  contact_setup.cpp
+  contact_stage.cpp)
+target_link_libraries(stemsim_contact_stage PUBLIC stemsim_model stemsim_stems stemsim_collision
+  stemsim_contact OpenMP::OpenMP_CXX)
