@@ -12,7 +12,7 @@
 
 #include <omp.h>
 
-#include "sim/broadphase.hpp"
+#include "collision/broadphase.hpp"
 #include "sim/model_builder.hpp"
 #include "../sim/wheat_fixture.hpp"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "geometry/mesh_primitives.hpp"
-#include "sim/axis_quadrature.hpp"
+#include "contact_stage/axis_quadrature.hpp"
 
 namespace stemsim {
 namespace {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "scenario/scenario_reader.hpp"
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/simulation.hpp"
 #include "test_support.hpp"

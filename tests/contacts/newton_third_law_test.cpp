@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "scenario/scenario_reader.hpp"
-#include "sim/machine_model.hpp"
+#include "model/machine_model.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/simulation.hpp"
 #include "test_support.hpp"

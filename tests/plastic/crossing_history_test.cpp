@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "plastic_fixture.hpp"
-#include "sim/contact_stage.hpp"
-#include "sim/stage_timer.hpp"
+#include "contact_stage/contact_stage.hpp"
+#include "model/stage_timer.hpp"
 
 namespace stemsim {
 namespace {

@@ -9,8 +9,8 @@
 #include <numbers>
 
 #include "plastic_fixture.hpp"
-#include "sim/stem_builder.hpp"
-#include "sim/tube_section.hpp"
+#include "stems/stem_builder.hpp"
+#include "stems/tube_section.hpp"
 
 namespace stemsim {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "sim/model_builder.hpp"
 #include "sim/simulation.hpp"
-#include "sim/stem_builder.hpp"
+#include "stems/stem_builder.hpp"
 #include "wheat_fixture.hpp"
 
 namespace stemsim {

@@ -11,7 +11,7 @@
 
 #include "geometry/segment_segment.hpp"
 #include "sim/model_builder.hpp"
-#include "sim/stem_placement.hpp"
+#include "stems/stem_placement.hpp"
 #include "wheat_fixture.hpp"
 
 namespace stemsim {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <random>
 
-#include "sim/contact_evaluation.hpp"
+#include "contact_stage/contact_evaluation.hpp"
 
 namespace stemsim {
 namespace {

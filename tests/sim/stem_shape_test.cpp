@@ -6,7 +6,7 @@
 
 #include "sim/model_builder.hpp"
 #include "sim/simulation.hpp"
-#include "sim/tube_section.hpp"
+#include "stems/tube_section.hpp"
 #include "wheat_fixture.hpp"
 
 namespace stemsim {

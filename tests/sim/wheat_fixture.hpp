@@ -5,7 +5,7 @@
 #include <string>
 
 #include "scenario/scenario.hpp"
-#include "sim/tube_section.hpp"
+#include "stems/tube_section.hpp"
 
 namespace stemsim::test {
 
