@@ -1,5 +1,7 @@
 #include "collision/broadphase.hpp"
 
+#include <atomic>
+
 #include <BulletCollision/BroadphaseCollision/btDbvt.h>
 
 #include <algorithm>
@@ -113,15 +115,14 @@ bool Broadphase::moved_beyond_skin(const Model& model, const State& state,
                                    const std::vector<Eigen::Isometry3d>& link_poses) const {
   const double limit2 = 0.25 * skin_ * skin_;
   const auto n = static_cast<long>(model.segments.size());
-  int moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved) if(n >= kParallelMinItems)
-  for (long i = 0; i < n; ++i) {
+  std::atomic<bool> moved{false};  // set by any thread: the result is their OR
+  parallel_for(n, [&](long i) {
     const Vec3 half = state.orientation[i] * Vec3(model.segments.half_length[i], 0, 0);
     if ((state.position[i] - half - end0_at_rebuild_[i]).squaredNorm() > limit2 ||
         (state.position[i] + half - end1_at_rebuild_[i]).squaredNorm() > limit2) {
-      moved = 1;
+      moved.store(true, std::memory_order_relaxed);
     }
-  }
+  });
   if (moved) return true;
   for (std::size_t l = 0; l < link_poses.size(); ++l) {
     const auto& [lo, hi] = link_aabbs_local_[l];
@@ -152,15 +153,14 @@ void Broadphase::rebuild(const Model& model, const State& state,
   end1_at_rebuild_.resize(n);
   tree.volumes.resize(n);
   const double grow = 0.5 * skin_;  // each side grows by half the skin: pairs within skin
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (long i = 0; i < n; ++i) {
+parallel_for(n, [&](long i) {
     const Vec3 half = state.orientation[i] * Vec3(seg.half_length[i], 0, 0);
     const Vec3 e0 = state.position[i] - half, e1 = state.position[i] + half;
     end0_at_rebuild_[i] = e0;
     end1_at_rebuild_[i] = e1;
     const Vec3 r = Vec3::Constant(seg.radius[i] + grow);
     tree.volumes[i] = btDbvtVolume::FromMM(bt(e0.cwiseMin(e1) - r), bt(e0.cwiseMax(e1) + r));
-  }
+  });
   // The leaves keep their segment; their boxes are replaced. Every kRefitsPerBuild-th rebuild
   // makes the inner nodes afresh: btDbvt::optimizeTopDown splits at the centre along the
   // longest spread down to kBottomUpLeaves leaves, then merges those bottom-up by smallest

@@ -95,8 +95,7 @@ void overlapping_segment_pairs(btDbvt& tree, const SegmentParams& seg,
   const int threads = n >= kParallelMinItems ? omp_get_max_threads() : 1;
   static const std::vector<SegmentPair> kNone;  // for threads the runtime did not start
   std::vector<const std::vector<SegmentPair>*> found(static_cast<std::size_t>(threads), &kNone);
-#pragma omp parallel num_threads(threads) if(threads > 1)
-  {
+  parallel_region(threads, [&] {
     // A vector of this thread's own, kept from call to call (no fresh memory per rebuild;
     // pushing into one shared array of vectors would write their headers, adjacent, from
     // both threads: false sharing, measured slower than one thread).
@@ -109,7 +108,7 @@ void overlapping_segment_pairs(btDbvt& tree, const SegmentParams& seg,
     for (long t = 0; t < task_count; ++t)
       tree.collideTT(tasks[t].first, tasks[t].second, collect);
     found[static_cast<std::size_t>(omp_get_thread_num())] = &mine;
-  }
+    });
   // Sorted by (a, b) in two stable counting sorts (least significant key first): by b into
   // `scratch`, then by a, each thread taking a contiguous block of `scratch` so the order by b
   // stays inside each a. The pairs are unique, so the result does not depend on which thread
@@ -148,8 +147,7 @@ std::vector<SegmentLinkPair> overlapping_link_pairs(const btDbvt& tree, const st
   const auto task_count = static_cast<long>(tasks.size());
   const int threads = segments >= kParallelMinItems ? omp_get_max_threads() : 1;
   std::vector<std::vector<SegmentLinkPair>> found(static_cast<std::size_t>(threads));
-#pragma omp parallel num_threads(threads) if(threads > 1)
-  {
+  parallel_region(threads, [&] {
     std::vector<SegmentLinkPair> mine;  // this thread's own (see overlapping_segment_pairs)
     std::vector<int> hits;
     btNodeStack stack;
@@ -162,7 +160,7 @@ std::vector<SegmentLinkPair> overlapping_link_pairs(const btDbvt& tree, const st
       for (const int s : hits) mine.push_back({s, tasks[t].box->link});
     }
     found[static_cast<std::size_t>(omp_get_thread_num())] = std::move(mine);
-  }
+    });
   for (const auto& list : found) pairs.insert(pairs.end(), list.begin(), list.end());
   std::sort(pairs.begin(), pairs.end(), [](const SegmentLinkPair& x, const SegmentLinkPair& y) {
     return x.segment != y.segment ? x.segment < y.segment : x.link < y.link;

@@ -178,23 +178,76 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
   mark_outside_nodes(model, run, overlap_at);
 }
 
-/// True when both axis-end queries found the inside of the same triangle and every near
-/// triangle lies in that triangle's plane (normals and offsets equal to rounding).
-bool on_one_face(const TriangleMesh& mesh, const MeshPointQuery& first, const MeshPointQuery& last,
-                 const std::vector<int>& near) {
-  if (first.triangle < 0 || first.triangle != last.triangle ||
-      first.feature != TriangleFeature::Face || last.feature != TriangleFeature::Face)
-    return false;
+/// 2-D cross product (z of a x b) of plane coordinates.
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+/// True when the closed segments p0-p1 and q0-q1 (plane coordinates) touch or cross.
+bool segments_touch(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0,
+                    const Eigen::Vector2d& q1) {
+  const Eigen::Vector2d r = p1 - p0, t = q1 - q0;
+  const double o1 = cross2(r, q0 - p0), o2 = cross2(r, q1 - p0);
+  const double o3 = cross2(t, p0 - q0), o4 = cross2(t, p1 - q0);
+  if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) &&
+      ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0)))
+    return true;
+  // Collinear or touching at an end: the bounding boxes decide (conservative: touching counts).
+  auto within = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    return c.x() >= std::min(a.x(), b.x()) && c.x() <= std::max(a.x(), b.x()) &&
+           c.y() >= std::min(a.y(), b.y()) && c.y() <= std::max(a.y(), b.y());
+  };
+  return (o1 == 0.0 && within(p0, p1, q0)) || (o2 == 0.0 && within(p0, p1, q1)) ||
+         (o3 == 0.0 && within(q0, q1, p0)) || (o4 == 0.0 && within(q0, q1, p1));
+}
+
+/// The plane's triangle when the axis p0-p1 lies over one flat region of the mesh: every near
+/// triangle lies in one plane (normals and offsets equal to rounding), the projection of p0 lies
+/// in one of them (closed), and the projected axis crosses no border of their union (an edge whose
+/// other face is not one of them). Then the projection of the whole axis lies in the union and
+/// no near triangle is closer than the plane: the signed distance is the plane's, exactly.
+/// -1 otherwise (the general path decides).
+int flat_region(const TriangleMesh& mesh, const Vec3& p0, const Vec3& p1, const std::vector<int>& near) {
   constexpr double kParallel = 1e-12;  // 1 - cos of the angle between normals
   constexpr double kOffset = 1e-12;    // m, between planes
-  const Vec3& n = mesh.face_normal(first.triangle);
-  const Vec3& a = mesh.vertices()[mesh.triangles()[first.triangle][0]];
+  const int base = near.front();
+  const Vec3& n = mesh.face_normal(base);
+  const auto& vtx = mesh.vertices();
+  const auto& tri = mesh.triangles();
+  const Vec3& origin = vtx[tri[base][0]];
   for (const int t : near) {
-    if (t == first.triangle) continue;
-    if (mesh.face_normal(t).dot(n) < 1.0 - kParallel) return false;
-    if (std::abs(n.dot(mesh.vertices()[mesh.triangles()[t][0]] - a)) > kOffset) return false;
+    if (t == base) continue;
+    if (mesh.face_normal(t).dot(n) < 1.0 - kParallel) return -1;
+    if (std::abs(n.dot(vtx[tri[t][0]] - origin)) > kOffset) return -1;
   }
-  return true;
+  // Plane coordinates.
+  const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
+  auto flat = [&](const Vec3& x) { return Eigen::Vector2d(u.dot(x - origin), v.dot(x - origin)); };
+  const Eigen::Vector2d a = flat(p0), b = flat(p1);
+  bool start_inside = false;
+  for (const int t : near) {
+    const Eigen::Vector2d t0 = flat(vtx[tri[t][0]]), t1 = flat(vtx[tri[t][1]]), t2 = flat(vtx[tri[t][2]]);
+    // Counter-clockwise seen along n: inside or on every edge (a start on the region's border is
+    // caught by the border test below).
+    if (cross2(t1 - t0, a - t0) >= 0.0 && cross2(t2 - t1, a - t1) >= 0.0 && cross2(t0 - t2, a - t2) >= 0.0) {
+      start_inside = true;
+      break;
+    }
+  }
+  if (!start_inside) return -1;
+  thread_local std::vector<int> sorted;
+  sorted.assign(near.begin(), near.end());
+  std::sort(sorted.begin(), sorted.end());
+  auto is_near = [&](int face) { return std::binary_search(sorted.begin(), sorted.end(), face); };
+  for (const int t : near) {
+    for (int k = 0; k < 3; ++k) {
+      const MeshEdge& e = mesh.edge(mesh.edge_of(t, k));
+      const int other = e.faces[0] == t ? e.faces[1] : e.faces[0];
+      if (e.face_count == 2 && other >= 0 && is_near(other)) continue;  // inside the region
+      if (segments_touch(a, b, flat(vtx[e.vertices[0]]), flat(vtx[e.vertices[1]]))) return -1;
+    }
+  }
+  return base;
 }
 
 }  // namespace
@@ -202,12 +255,11 @@ bool on_one_face(const TriangleMesh& mesh, const MeshPointQuery& first, const Me
 void compute_segment_axes(const Model& model, const State& state, std::vector<SegmentAxis>& axes) {
   const auto n = static_cast<long>(model.segments.size());
   axes.resize(n);
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (long s = 0; s < n; ++s) {
+parallel_for(n, [&](long s) {
     const Vec3 dir = state.orientation[s] * Vec3::UnitX();
     const double h = model.segments.half_length[s];
     axes[s] = {state.position[s] - h * dir, dir, 2.0 * h};
-  }
+  });
 }
 
 void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& axes, int a, int b,
@@ -284,14 +336,12 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     q.deepest = std::max(q.deepest, overlap);
   };
 
-  const MeshPointQuery first = query(0.0), last = query(A.length);
-  if (on_one_face(mesh, first, last, near)) {
-    // Both ends over the inside of one triangle, and every near triangle in its plane (a
-    // segment lying on a flat plate): the projection of the whole axis lies in that triangle
-    // (it is convex), no near triangle is closer than the plane, so the signed distance is the
-    // plane's, linear along the axis: d(s) = R - n.(p(s) - a), exact from two queries.
-    const Vec3& n = mesh.face_normal(first.triangle);
-    const Vec3& a = vtx[tri[first.triangle][0]];
+  if (const int plane = flat_region(mesh, start_local, end_local, near); plane >= 0) {
+    // The axis over one flat region (a segment lying on a flat plate, across any number of its
+    // triangles): the signed distance is the plane's, linear along the axis,
+    // d(s) = R - n.(p(s) - a), exact without a query.
+    const Vec3& n = mesh.face_normal(plane);
+    const Vec3& a = vtx[tri[plane][0]];
     const double h0 = n.dot(start_local - a), slope = n.dot(dir_local);  // m, m/m
     double lo = 0.0, hi = A.length;
     // R - h0 - s slope > 0
@@ -320,6 +370,7 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     return;
   }
 
+  const MeshPointQuery first = query(0.0), last = query(A.length);
   // General surface: the exact signed distance at samples two per node spacing (the segment's
   // ends, its nodes and the midpoints between them), the contact edges by bisection on it, and
   // every quadrature point queried exactly (no interpolation: a curved part keeps its full

@@ -143,13 +143,12 @@ void DemContactStage::carry_springs(const std::vector<std::pair<std::uint64_t, V
   springs_.assign(contact_count(), Vec3::Zero());
   if (old_springs.empty()) return;
   const auto n = static_cast<long>(contact_count());
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (long k = 0; k < n; ++k) {
+parallel_for(n, [&](long k) {
     const std::uint64_t key = contact_key(static_cast<std::size_t>(k));
     const auto it = std::lower_bound(old_springs.begin(), old_springs.end(), key,
                                      [](const auto& e, std::uint64_t x) { return e.first < x; });
     if (it != old_springs.end() && it->first == key) springs_[k] = it->second;
-  }
+  });
 }
 
 void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
@@ -243,8 +242,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
     const int threads = count >= 256 ? omp_get_max_threads() : 1;
     history_by_thread_.resize(std::max<std::size_t>(history_by_thread_.size(), threads));
     for (auto& h : history_by_thread_) h.items.clear();
-#pragma omp parallel num_threads(threads) if(threads > 1)
-    {
+    parallel_region(threads, [&] {
       AxisQuadrature q;
       ContactResult r;
       std::vector<HistoryCandidate>& history = history_by_thread_[omp_get_thread_num()].items;
@@ -310,7 +308,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
         }
         block_power_[block] = sums;
       }
-    }
+        });
     gather(model, state, power);
   });
   report_pass_through(model, state);
@@ -340,8 +338,7 @@ void DemContactStage::report_pass_through(const Model& model, const State& state
 
 void DemContactStage::gather(const Model& model, State& state, ContactPower& power) {
   const auto n = static_cast<long>(model.segments.size());
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (long s = 0; s < n; ++s) {
+parallel_for(n, [&](long s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = seg_offsets_[s]; e < seg_offsets_[s + 1]; ++e) {
       const int k = seg_entries_[e] / 2;
@@ -357,7 +354,7 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
     }
     state.force[s] += f;
     state.torque[s] += t;
-  }
+  });
   for (const ContactPower& b : block_power_) {
     power.elastic_energy += b.elastic_energy;
     power.contact_count += b.contact_count;
@@ -383,12 +380,11 @@ void DemContactStage::update_history(const Model& model, State& state) {
   for (const auto& history : history_by_thread_) candidates += history.items.size();
   const auto stations = static_cast<long>(state.d_max.size());
   const int threads = candidates >= static_cast<std::size_t>(kParallelMinItems) ? omp_get_max_threads() : 1;
-#pragma omp parallel num_threads(threads) if(threads > 1)
-  {
+  parallel_region(threads, [&] {
     const auto [first, last] = thread_block(stations, omp_get_num_threads(), omp_get_thread_num());
     for (const auto& history : history_by_thread_)
       apply_history(history.items, state, static_cast<int>(first), static_cast<int>(last));
-  }
+    });
 }
 
 double DemContactStage::residual_deformation(const Model& model, const State& state,

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -11,6 +12,32 @@ namespace stemsim {
 /// Loops shorter than this run on one thread: an OpenMP fork/join costs microseconds, more
 /// than a small stem's whole step.
 inline constexpr long kParallelMinItems = 2048;
+
+/// Runs body() on a team of `threads` threads (an OpenMP parallel region; inside, `omp for`,
+/// `omp barrier` and `omp single` share the work), or directly on this thread when threads <= 1.
+/// A region is never entered for one thread: in this VM even `#pragma omp parallel if(false)`
+/// costs a futex system call, 2 us measured, more than a 10-segment model's whole stage.
+template <class Body>
+void parallel_region(int threads, Body&& body) {
+  if (threads <= 1) {
+    body();
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  body();
+}
+
+/// body(i) for i in [0, n): on all threads in static blocks when n >= min_parallel and more than
+/// one thread is allowed, else a plain loop (no OpenMP region, see parallel_region).
+template <class Body>
+void parallel_for(long n, Body&& body, long min_parallel = kParallelMinItems) {
+  if (n < min_parallel || omp_get_max_threads() == 1) {
+    for (long i = 0; i < n; ++i) body(i);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) body(i);
+}
 
 /// One thread's own buffer, alone on its cache lines: the headers of neighbouring vectors in
 /// one array share a line, and two threads growing them (push_back writes the end pointer)
@@ -72,8 +99,7 @@ void bucket_by_key(long keys, int threads, Visit&& visit, std::vector<Offset>& r
   const auto rows = static_cast<std::size_t>(keys) + 1;
   std::vector<Offset> slot(static_cast<std::size_t>(threads) * rows, 0);  // [thread][key + 1]
   row_start.assign(rows, 0);
-#pragma omp parallel num_threads(threads) if(threads > 1)
-  {
+  parallel_region(threads, [&] {
     // The runtime may give fewer threads than asked: a thread then takes several parts t.
     const int team = omp_get_num_threads(), me = omp_get_thread_num();
     for (int t = me; t < threads; t += team) {
@@ -100,7 +126,7 @@ void bucket_by_key(long keys, int threads, Visit&& visit, std::vector<Offset>& r
       Offset* mine = slot.data() + static_cast<std::size_t>(t) * rows;
       visit(t, [&](long key, const Value& v) { values[mine[key + 1]++] = v; });
     }
-  }
+  });
 }
 
 /// The sum of `term(i, sum)` over i in [0, n) (each call adds item i's share to `sum`), taken
@@ -112,12 +138,15 @@ Sum sum_in_index_order(long n, Term&& term, long min_parallel = kParallelMinItem
   constexpr long kBlock = 512;
   const long blocks = (n + kBlock - 1) / kBlock;
   std::vector<Sum> block_sum(static_cast<std::size_t>(blocks));
-#pragma omp parallel for schedule(static) if(n >= min_parallel)
-  for (long b = 0; b < blocks; ++b) {
-    Sum sum{};
-    for (long i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) term(i, sum);
-    block_sum[static_cast<std::size_t>(b)] = sum;
-  }
+  // Parallel over blocks once the items (not the blocks) reach min_parallel.
+  parallel_for(
+      blocks,
+      [&](long b) {
+        Sum sum{};
+        for (long i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) term(i, sum);
+        block_sum[static_cast<std::size_t>(b)] = sum;
+      },
+      n >= min_parallel ? 1 : std::numeric_limits<long>::max());
   Sum total{};
   for (const Sum& sum : block_sum) total += sum;
   return total;

@@ -89,14 +89,12 @@ JointResult evaluate_joint(const JointParams& joint, double bending_factor, cons
 void apply_joint_forces(const Model& model, State& state, std::vector<JointResult>& results) {
   const auto joint_count = static_cast<long>(model.joints.size());
   results.resize(model.joints.size());
-#pragma omp parallel for schedule(static) if(joint_count >= kParallelMinItems)
-  for (long j = 0; j < joint_count; ++j) {
+parallel_for(joint_count, [&](long j) {
     const auto& joint = model.joints[j];
     results[j] = evaluate_joint(joint, joint_bending_factor(joint, state, j), state);
-  }
+  });
   const auto segment_count = static_cast<long>(model.segments.size());
-#pragma omp parallel for schedule(static) if(segment_count >= kParallelMinItems)
-  for (long s = 0; s < segment_count; ++s) {
+parallel_for(segment_count, [&](long s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = model.joint_offsets[s]; e < model.joint_offsets[s + 1]; ++e) {
       const int entry = model.joint_entries[e];
@@ -111,20 +109,19 @@ void apply_joint_forces(const Model& model, State& state, std::vector<JointResul
     }
     state.force[s] += f;
     state.torque[s] += t;
-  }
+  });
 }
 
 void update_joint_buckling(const Model& model, const std::vector<JointResult>& results,
                            State& state) {
   const auto n = static_cast<long>(model.joints.size());
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (long j = 0; j < n; ++j) {
+parallel_for(n, [&](long j) {
     const auto& joint = model.joints[j];
     if (joint.critical_moment > 0.0 && !state.joint_buckled[j] &&
         results[j].bending_moment > joint.critical_moment) {
       state.joint_buckled[j] = 1;
     }
-  }
+  });
 }
 
 }  // namespace stemsim
