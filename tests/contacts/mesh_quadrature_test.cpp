@@ -89,5 +89,40 @@ TEST(MeshQuadrature, ExactOnAFlatPlateOverOneTriangleAndAcrossMany) {
   }
 }
 
+
+// The fast path must not take an axis that leaves the flat region: a straw lying flat across
+// the plate's border, its outer half over nothing. Past the border the distance is to the
+// border edge, sqrt(h^2 + x^2); the reference integrates R - distance numerically here.
+TEST(MeshQuadrature, AxisOverThePlatesBorderSeesOnlyThePlateAndItsEdge) {
+  const Model m = one_segment_model();
+  const TriangleMesh mesh = make_plate_mesh(kPlate, kPlate, 40, 40);
+  const double height = kRadius - 2e-4;  // m, axis over the plate plane
+  const double along = 2.0 * kHalfLength;
+  for (const double yaw : {0.0, 0.3}) {
+    SCOPED_TRACE(yaw);
+    const Vec3 dir(std::cos(yaw), std::sin(yaw), 0.0);
+    // Centre 0.7 mm inside the border x = kPlate: most of the axis is past it.
+    const Vec3 centre(kPlate - 0.7e-3, 0.05, height);
+    const Vec3 start = centre - kHalfLength * dir;
+    std::vector<int> all(mesh.triangle_count());
+    for (int t = 0; t < mesh.triangle_count(); ++t) all[t] = t;
+    AxisQuadrature q;
+    mesh_quadrature(m, SegmentAxis{start, dir, along}, 0, mesh, Eigen::Isometry3d::Identity(), all, q);
+    double sum = 0.0;
+    for (int i = 0; i < q.count; ++i) sum += q.points[i].weight * q.points[i].overlap;
+    constexpr int kSteps = 200000;
+    double reference = 0.0;  // m^2, midpoint rule
+    for (int i = 0; i < kSteps; ++i) {
+      const Vec3 p = start + (i + 0.5) * along / kSteps * dir;
+      const double past = std::max(0.0, p.x() - kPlate);  // m beyond the border (y stays inside)
+      reference += std::max(0.0, kRadius - std::hypot(p.z(), past)) * along / kSteps;
+    }
+    // The whole axis over the plane would give 2e-4 * along = 1e-6 m^2, a third above the
+  // reference (7.5e-7 m^2, measured with the border check removed): a
+    // fast path taken here fails by far more than the quadrature error at the edge's kink.
+    EXPECT_NEAR(sum, reference, 2e-3 * reference);
+  }
+}
+
 }  // namespace
 }  // namespace stemsim
