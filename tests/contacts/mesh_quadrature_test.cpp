@@ -118,7 +118,7 @@ TEST(MeshQuadrature, AxisOverThePlatesBorderSeesOnlyThePlateAndItsEdge) {
       reference += std::max(0.0, kRadius - std::hypot(p.z(), past)) * along / kSteps;
     }
     // The whole axis over the plane would give 2e-4 * along = 1e-6 m^2, a third above the
-  // reference (7.5e-7 m^2, measured with the border check removed): a
+    // reference (7.5e-7 m^2, measured with the border check removed): a
     // fast path taken here fails by far more than the quadrature error at the edge's kink.
     EXPECT_NEAR(sum, reference, 2e-3 * reference);
   }
