@@ -1,6 +1,8 @@
 #include "contact/damping.hpp"
 
 #include <algorithm>
+#include <map>
+#include <mutex>
 
 #include "contact/input_blame.hpp"
 
@@ -62,24 +64,52 @@ double solve_decreasing(Restitution restitution, double e) {
   return 0.5 * (lo + hi);
 }
 
+/// Solutions of the dimensionless restitution equations, kept by e: each solve integrates
+/// ~10^5 RK4 steps per bisection step (8 ms), and a bed compiles a law per stem (each stem its
+/// own diameter), so 525 stems took 4 s of set-up before they were kept. Thread-safe.
+class RestitutionCache {
+ public:
+  template <class Solve>
+  double get(double e, Solve&& solve) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (const auto it = solved_.find(e); it != solved_.end()) return it->second;
+    }
+    const double value = solve(e);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    solved_.emplace(e, value);
+    return value;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<double, double> solved_;
+};
+
 }  // namespace
 
 double damping_ratio_from_restitution_no_attraction(double e) {
-  return solve_decreasing(
-      [](double zeta) {
-        return rebound_speed([zeta](double x, double v) { return x + 2.0 * zeta * v; });
-      },
-      std::max(e, 1e-6));
+  static RestitutionCache cache;
+  return cache.get(e, [](double r) {
+    return solve_decreasing(
+        [](double z) {
+          return rebound_speed([z](double x, double v) { return x + 2.0 * z * v; });
+        },
+        std::max(r, 1e-6));
+  });
 }
 
 double hertz_damping_parameter(double e) {
-  return solve_decreasing(
-      [](double beta) {
-        return rebound_speed([beta](double x, double v) {
-          return std::sqrt(x) * (x + beta * v);  // x^1.5 + beta x^0.5 v
-        });
-      },
-      std::max(e, 1e-6));
+  static RestitutionCache cache;
+  return cache.get(e, [](double r) {
+    return solve_decreasing(
+        [](double beta) {
+          return rebound_speed([beta](double x, double v) {
+            return std::sqrt(x) * (x + beta * v);  // x^1.5 + beta x^0.5 v
+          });
+        },
+        std::max(r, 1e-6));
+  });
 }
 
 }  // namespace stemsim
