@@ -1,4 +1,4 @@
-add_library(stemsim_app STATIC commands.cpp output_records.cpp progress.cpp run_scenario.cpp
+add_library(stemsim_app STATIC commands.cpp output_records.cpp progress.cpp thread_choice.cpp run_scenario.cpp
   energy_release_check.cpp
   fit_command.cpp
   fit_validation.cpp

@@ -1,5 +1,7 @@
 #include "app/child_runs.hpp"
 
+#include <cstdlib>
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -96,10 +98,14 @@ std::vector<ChildResult> run_children(
   return results;
 }
 
-int threads_per_child(int requested, int jobs) {
-  if (requested > 0) return requested;
+std::vector<std::string> child_thread_args(int requested, int jobs) {
+  if (requested > 0) return {"--threads", std::to_string(requested)};
+  // Each child chooses its own thread count (`stemsim run` without --threads), capped by
+  // OpenMP's OMP_NUM_THREADS, which the children inherit: the cores shared out.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::max(1, cores / std::max(1, jobs));
+  const int cap = std::max(1, cores / std::max(1, jobs));
+  setenv("OMP_NUM_THREADS", std::to_string(cap).c_str(), 1);
+  return {};
 }
 
 }  // namespace stemsim

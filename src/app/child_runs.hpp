@@ -26,8 +26,9 @@ std::vector<ChildResult> run_children(
     const std::vector<ChildJob>& jobs, int parallel,
     const std::function<void(std::size_t, const ChildResult&)>& on_done = {});
 
-/// Threads for each child when `jobs` run side by side: `requested` if > 0, else the cores
-/// shared out (at least 1).
-int threads_per_child(int requested, int jobs);
+/// The thread arguments of each child when `jobs` run side by side: `--threads requested` if
+/// requested > 0; else none (each run chooses, README "Threads"), with OMP_NUM_THREADS set in
+/// this process's environment to the cores shared out (at least 1) as the children's cap.
+std::vector<std::string> child_thread_args(int requested, int jobs);
 
 }  // namespace stemsim

@@ -87,12 +87,13 @@ void check_run(RegressRun& run, bool reference_may_be_missing) {
   }
 }
 
-std::vector<ChildJob> child_jobs(const std::vector<RegressRun>& runs, int threads) {
+std::vector<ChildJob> child_jobs(const std::vector<RegressRun>& runs,
+                                 const std::vector<std::string>& thread_args) {
   std::vector<ChildJob> jobs;
   for (const RegressRun& r : runs) {
-    jobs.push_back({{"run", r.file.string(), "--out", r.out_dir.string(), "--quiet", "--threads",
-                     std::to_string(threads)},
-                    r.out_dir / "run.log"});
+    std::vector<std::string> args = {"run", r.file.string(), "--out", r.out_dir.string(), "--quiet"};
+    args.insert(args.end(), thread_args.begin(), thread_args.end());
+    jobs.push_back({std::move(args), r.out_dir / "run.log"});
   }
   return jobs;
 }
@@ -131,7 +132,7 @@ int regress_command(const RegressCommand& cmd) {
 
   const int jobs = std::max(1, cmd.jobs);
   const std::vector<ChildResult> ended = run_children(
-      child_jobs(runs, threads_per_child(cmd.threads, jobs)), jobs,
+      child_jobs(runs, child_thread_args(cmd.threads, jobs)), jobs,
       [&](std::size_t k, const ChildResult& c) {
         if (!cmd.quiet) {
           fmt::print(stderr, "regress: {} finished in {:.1f} s (exit {})\n", runs[k].scenario.name,

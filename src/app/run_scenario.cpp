@@ -10,6 +10,7 @@
 #include "app/expectation_check.hpp"
 #include "app/output_records.hpp"
 #include "app/progress.hpp"
+#include "app/thread_choice.hpp"
 #include "output/sensors_csv.hpp"
 #include "output/stems_csv.hpp"
 #include "output/summary_json.hpp"
@@ -154,8 +155,10 @@ nlohmann::json probes_json(const Scenario& sc, const std::vector<Vec3>& start,
 
 RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  const int threads = omp_get_max_threads();
   BuiltScenario built = build_scenario(sc);  // throws InputError before anything is written
+  const ThreadChoice thread_choice = choose_threads(options.threads, built.model->segments.size());
+  omp_set_num_threads(thread_choice.threads);
+  const int threads = thread_choice.threads;
   check_probes(sc, *built.model);
   fs::create_directories(options.out_dir);
   Simulation sim(built.model, std::move(built.state));
@@ -174,9 +177,9 @@ RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
 
   if (!options.quiet) {
     fmt::print("stemsim {}: scenario '{}', {} stems, {} segments, time step {:.4g} s "
-               "(stable limit {:.4g} s), {} thread(s)\n",
+               "(stable limit {:.4g} s), {} thread(s) ({})\n",
                STEMSIM_VERSION, sc.name, m.stems.size(), m.segments.size(), m.time_step,
-               m.time_step_limit, threads);
+               m.time_step_limit, threads, thread_choice.reason);
   }
   ProgressLine progress(!options.quiet, m.duration);
   const auto start = std::chrono::steady_clock::now();
@@ -202,6 +205,7 @@ RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   Summary summary = make_summary(sc, sim, log, wall, threads);
+  summary.extra["thread_choice"] = thread_choice.reason;
   if (exit_code == 3) summary.extra["unstable"] = failure;
   const std::vector<std::string> warnings = energy_release_warnings(m, sim.state());
   if (!warnings.empty()) summary.extra["warnings"] = warnings;

@@ -29,11 +29,12 @@ std::string describe(const Combination& c) {
   return out;
 }
 
-ChildJob job_for(const SweepCommand& cmd, const Combination& c, int threads) {
+ChildJob job_for(const SweepCommand& cmd, const Combination& c,
+                 const std::vector<std::string>& thread_args) {
   const fs::path folder = fs::path(cmd.out_dir) / c.folder;
   ChildJob job;
-  job.args = {"run", cmd.scenario, "--out", folder.string(), "--quiet", "--threads",
-              std::to_string(threads)};
+  job.args = {"run", cmd.scenario, "--out", folder.string(), "--quiet"};
+  job.args.insert(job.args.end(), thread_args.begin(), thread_args.end());
   for (const std::string& o : c.overrides()) {
     job.args.push_back("--set");
     job.args.push_back(o);
@@ -85,9 +86,10 @@ int sweep_command(const SweepCommand& cmd) {
   }
   const int jobs = std::max(1, cmd.jobs);
   std::vector<ChildJob> child;
+  const std::vector<std::string> thread_args = child_thread_args(cmd.threads, jobs);
   for (const Combination& c : to_run) {
     fs::remove_all(fs::path(cmd.out_dir) / c.folder);  // an unfinished run starts afresh
-    child.push_back(job_for(cmd, c, threads_per_child(cmd.threads, jobs)));
+    child.push_back(job_for(cmd, c, thread_args));
   }
   const std::vector<ChildResult> ended =
       run_children(child, jobs, [&](std::size_t k, const ChildResult& c) {

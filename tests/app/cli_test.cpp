@@ -2,6 +2,7 @@
 // bit-identical results for identical scenarios and seeds.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -106,6 +107,37 @@ TEST_F(Cli, RunWritesSummaryWithEnergyBalanceAndStageTimes) {
     EXPECT_TRUE(summary["stage_time"].contains(stage)) << stage;
   }
   EXPECT_TRUE(fs::exists(out / "stems.csv"));
+}
+
+// issue 13: without --threads a small model runs on one thread (its loops are serial below
+// 2048 segments, a fork/join only costs), a model of 2048 segments or more on all threads
+// OpenMP allows (OMP_NUM_THREADS); --threads forces the count. The choice is reported.
+TEST_F(Cli, ThreadCountIsChosenForTheModelUnlessForced) {
+  const fs::path small = write("bed.yaml", kFallingBed);
+  auto summary_of = [&](const char* omp_num_threads, const fs::path& sc, const std::string& name,
+                        const std::string& extra) {
+    const fs::path out = dir_ / name;
+    setenv("OMP_NUM_THREADS", omp_num_threads, 1);  // the child inherits it
+    const CliResult r = run_stemsim("run " + sc.string() + " --quiet --out " + out.string() + extra);
+    unsetenv("OMP_NUM_THREADS");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return nlohmann::json::parse(read_text(out / "summary.json"));
+  };
+  const auto automatic = summary_of("2", small, "auto", "");
+  EXPECT_EQ(automatic["threads"], 1);
+  EXPECT_NE(automatic["extra"]["thread_choice"].get<std::string>().find("automatic: 48 segments"),
+            std::string::npos);
+  const auto forced = summary_of("2", small, "forced", " --threads 2");
+  EXPECT_EQ(forced["threads"], 2);
+  EXPECT_EQ(forced["extra"]["thread_choice"], "--threads");
+  // 2100 free-falling segments, no contacts: all threads OpenMP allows.
+  std::string big = kFallingBed;
+  big.replace(big.find("count: 12"), 9, "count: 525");
+  big.replace(big.find("[[0, 0, 0], [0.03, 0.03, 0.025]]"), 32, "[[0, 0, 0], [0.5, 0.5, 0.5]]");
+  big.replace(big.find("duration: 0.004"), 15, "duration: 0.000005");
+  const fs::path large = write("big.yaml", big);
+  EXPECT_EQ(summary_of("2", large, "big2", "")["threads"], 2);
+  EXPECT_EQ(summary_of("1", large, "big1", "")["threads"], 1);
 }
 
 TEST_F(Cli, MalformedYamlNamesFileAndLineWithExitCode2) {

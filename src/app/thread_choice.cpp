@@ -1,0 +1,20 @@
+#include "app/thread_choice.hpp"
+
+#include <omp.h>
+
+#include <fmt/format.h>
+
+#include "core/parallel.hpp"
+
+namespace stemsim {
+
+ThreadChoice choose_threads(int requested, std::size_t segments) {
+  if (requested > 0) return {requested, "--threads"};
+  if (segments < static_cast<std::size_t>(kParallelMinItems)) {
+    return {1, fmt::format("automatic: {} segments < {}", segments, kParallelMinItems)};
+  }
+  const int all = omp_get_max_threads();
+  return {all, fmt::format("automatic: {} segments, {} threads available", segments, all)};
+}
+
+}  // namespace stemsim
