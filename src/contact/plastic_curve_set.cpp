@@ -91,7 +91,8 @@ void PlasticCurveSet::keep_dissipative(double d_limit) {
   double running = 0.0;
   for (int i = 1; i <= kSamples; ++i) {
     const double d = i * floor_step_;
-    const double w = virgin_.energy(d) - virgin_.force(d) * (d - rule_residual(d)) / (n_u_ + 1.0);
+    const double w = d <= elastic_limit_ ? 0.0  // elastic: nothing dissipated
+                                         : virgin_.energy(d) - virgin_.force(d) * (d - rule_residual(d)) / (n_u_ + 1.0);
     if (w < running && !std::isfinite(floor_onset_)) floor_onset_ = (i - 1) * floor_step_;
     running = std::max(running, w);
     work_floor_[i] = running;
@@ -102,7 +103,7 @@ void PlasticCurveSet::keep_dissipative(double d_limit) {
 double PlasticCurveSet::slope(double d, double d_max) const {
   if (d >= d_max) return virgin_.slope(d);
   const double d_p = residual(d_max), gap = d_max - d_p;
-  if (gap <= kTinyGap) return virgin_.slope(d);
+  if (elastic(d_max, gap)) return virgin_.slope(d);
   if (d <= d_p) return 0.0;
   const double ratio = (d - d_p) / gap;
   // d/dd [f_v(d_max) ratio^n_u] = f_v(d_max) n_u ratio^(n_u - 1) / gap
@@ -113,7 +114,7 @@ double PlasticCurveSet::stored_energy(double d, double d_max) const {
   if (d >= d_max) d_max = d;  // on the virgin curve
   if (d <= 0.0) return 0.0;
   const double d_p = residual(d_max), gap = d_max - d_p;
-  if (gap <= kTinyGap) return virgin_.energy(d);
+  if (elastic(d_max, gap)) return virgin_.energy(d);
   if (d <= d_p) return 0.0;
   // integral_{d_p}^{d} f_v(d_max) ((x - d_p)/gap)^n_u dx
   //   = f_v(d_max) gap / (n_u + 1) ((d - d_p)/gap)^(n_u + 1)
@@ -131,7 +132,7 @@ PlasticCurveSet::State PlasticCurveSet::evaluate(double d, double d_max) const {
   // would return.
   const double d_p = residual(d), gap = d - d_p;
   const PiecewiseCubic::Sample v = virgin_.sample(d);
-  if (gap <= kTinyGap) return {v.value, v.slope, v.integral};  // never past the elastic limit
+  if (elastic(d, gap)) return {v.value, v.slope, v.integral};  // never past the elastic limit
   return {v.value, v.slope, v.value * gap / (n_u_ + 1.0)};
 }
 
@@ -140,6 +141,7 @@ PlasticCurveSet::Branch PlasticCurveSet::branch(double d_max) const {
   b.d_max = d_max;
   b.d_p = residual(d_max);
   b.gap = d_max - b.d_p;
+  if (elastic(d_max, b.gap)) b.gap = 0.0;  // the virgin curve below d_max too
   b.f_max = virgin_.force(d_max);
   return b;
 }
@@ -182,7 +184,7 @@ double PlasticCurveSet::max_slope(double d_limit) const {
   if (d_limit <= 0.0) return best;
   auto unload_slope = [&](double d_max) {
     const double gap = d_max - residual(d_max);
-    if (gap <= kTinyGap) return 0.0;
+    if (elastic(d_max, gap)) return 0.0;
     return virgin_.force(d_max) * std::max(n_u_, 1.0) / gap;
   };
   constexpr int kSamples = 200;

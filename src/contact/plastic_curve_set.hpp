@@ -41,11 +41,13 @@ class PlasticCurveSet {
   double residual(double d_max) const;
 
   /// Force per length at deformation d (m) with history d_max (m): the virgin curve for
-  /// d >= d_max, else the unloading branch; the virgin curve if d_max - d_p is tiny.
+  /// d >= d_max, else the unloading branch; the virgin curve while d_max has not passed the
+  /// elastic limit (physics.md §3: below it the contact is elastic, whatever n_u) or
+  /// d_max - d_p is tiny.
   double force(double d, double d_max) const {
     if (d >= d_max) return virgin_.force(d);
     const double d_p = residual(d_max), gap = d_max - d_p;
-    if (gap <= kTinyGap) return virgin_.force(d);
+    if (elastic(d_max, gap)) return virgin_.force(d);
     if (d <= d_p) return 0.0;
     return virgin_.force(d_max) * power((d - d_p) / gap);
   }
@@ -66,7 +68,7 @@ class PlasticCurveSet {
   struct Branch {
     double d_max = 0.0;  // m
     double d_p = 0.0;    // m, residual(d_max)
-    double gap = 0.0;    // m, d_max - d_p
+    double gap = 0.0;    // m, d_max - d_p; 0 while the history is elastic (virgin curve)
     double f_max = 0.0;  // N/m, f_v(d_max)
     /// True if d in (d_p, d_max] follows f_u (else the virgin curve holds there).
     bool unloading() const { return gap > kTinyGap && f_max > 0.0; }
@@ -110,6 +112,11 @@ class PlasticCurveSet {
   bool has_residual_table() const { return residual_table_.has_value(); }
 
   static constexpr double kTinyGap = 1e-15;  // m: d_max - d_p below this = not yet loaded
+  /// The history d_max leaves the contact elastic: unloading and reloading follow the virgin
+  /// curve (d_max at most the elastic limit, or no gap to unload across).
+  bool elastic(double d_max, double gap) const {
+    return gap <= kTinyGap || d_max <= elastic_limit_;
+  }
 
  private:
   double power(double ratio) const {  // ratio^n_u, ratio in (0, 1]

@@ -45,11 +45,34 @@ TEST_P(PlasticBranch, UnloadingIsContinuousAtDmaxAndZeroAtDp) {
     if (d_p > 0) {
       EXPECT_GT(set.force(d_p + 1e-3 * (d_max - d_p), d_max), 0.0);
     }
-    // The branch formula at its midpoint.
+    // The branch formula at its midpoint; below the elastic limit (6e-5 m) the virgin curve.
     const double mid = 0.5 * (d_p + d_max);
-    EXPECT_NEAR(set.force(mid, d_max), f_top * std::pow(0.5, n_u), 1e-9 * f_top);
+    const double expected = d_max <= 6e-5 ? set.virgin().force(mid) : f_top * std::pow(0.5, n_u);
+    EXPECT_NEAR(set.force(mid, d_max), expected, 1e-9 * f_top);
     // Past d_max the virgin curve resumes.
     EXPECT_EQ(set.force(1.1 * d_max, d_max), set.virgin().force(1.1 * d_max));
+  }
+}
+
+// physics.md §3: below the elastic limit the contact is elastic whatever n_u: unloading and
+// reloading follow the virgin curve, the stored energy is the virgin curve's, nothing is
+// dissipated. Just past the limit the branch f_max ((d - d_p)/(d_max - d_p))^n_u takes over.
+TEST_P(PlasticBranch, BelowTheElasticLimitUnloadingFollowsTheVirginCurve) {
+  const double n_u = GetParam();
+  const PlasticCurveSet set(example_virgin(), example_plasticity(n_u));
+  const double d_y = 6e-5;  // m, example_plasticity's elastic limit
+  for (const double d_max : {1e-5, 4e-5, d_y}) {
+    for (const double frac : {0.1, 0.5, 0.9}) {
+      const double d = frac * d_max;
+      EXPECT_EQ(set.force(d, d_max), set.virgin().force(d)) << d_max;
+      EXPECT_EQ(set.evaluate(d, set.branch(d_max)).force, set.virgin().force(d));
+      EXPECT_NEAR(set.stored_energy(d, d_max), set.virgin().energy(d), 1e-12 * set.virgin().energy(d_max));
+    }
+    EXPECT_NEAR(set.plastic_work(d_max), 0.0, 1e-12 * set.virgin().energy(d_max));
+  }
+  const double past = 1.5 * d_y, mid = 0.5 * past + 0.5 * set.residual(past);
+  if (n_u != 1.0) {
+    EXPECT_NE(set.force(mid, past), set.virgin().force(mid));
   }
 }
 

@@ -48,9 +48,10 @@ inline double known_virgin(const KnownLaw& k, double d) {
   return f;
 }
 
-/// f(d, d_max), N/m: the virgin curve at and past d_max, else the unloading branch.
+/// f(d, d_max), N/m: the virgin curve at and past d_max, and below it while d_max has not
+/// passed the elastic limit (physics.md §3: elastic, no hysteresis), else the unloading branch.
 inline double known_force(const KnownLaw& k, double d, double d_max) {
-  if (d >= d_max) return known_virgin(k, d);
+  if (d >= d_max || d_max <= k.elastic_limit) return known_virgin(k, d);
   const double d_p = std::max(0.0, k.lambda_p * (d_max - k.elastic_limit));
   if (d <= d_p) return 0.0;
   return known_virgin(k, d_max) * std::pow((d - d_p) / (d_max - d_p), k.unload_exponent);
