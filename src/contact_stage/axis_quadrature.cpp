@@ -43,9 +43,11 @@ double quadratic_min(double A, double B, double C, double lo, double hi) {
 }
 
 /// The pieces of [lo, hi] between the history nodes of `segment` (and lo, hi), each with its
-/// 2-point Gauss nodes: calls emit(s, weight) in increasing s.
+/// 2-point Gauss nodes (the midpoint where the overlap is linear): calls emit(s, weight) in
+/// increasing s.
 template <class Emit>
-void for_each_gauss_point(const Model& model, int segment, double lo, double hi, Emit&& emit) {
+void for_each_gauss_point(const Model& model, int segment, double lo, double hi, Emit&& emit,
+                          bool linear_overlap = false) {
   const int k = model.stations_per_segment;
   const double spacing = 2.0 * model.segments.half_length[segment] / k;  // m between nodes
   // Node j sits at (j + 1/2) spacing; the first node above lo:
@@ -59,7 +61,14 @@ void for_each_gauss_point(const Model& model, int segment, double lo, double hi,
       continue;
     }
     const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-    for (const double node : kGauss2Node) emit(mid + half * node, half);
+    if (linear_overlap) {
+      // Overlap and interpolated history both linear on the piece: the midpoint rule is exact
+      // for the linear part of the integrand and its error, h^3/24 f'', is below rounding for
+      // the slowly curving laws across a fraction of a millimetre.
+      emit(mid, 2.0 * half);
+    } else {
+      for (const double node : kGauss2Node) emit(mid + half * node, half);
+    }
     a = b;
     ++j;
   }
@@ -299,9 +308,15 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
   const Vec3 end_local = start_local + A.length * dir_local;
   const auto& tri = mesh.triangles();
   const auto& vtx = mesh.vertices();
+  const Vec3 reach_lo = start_local.cwiseMin(end_local) - Vec3::Constant(R);
+  const Vec3 reach_hi = start_local.cwiseMax(end_local) + Vec3::Constant(R);
   for (const int t : candidates) {
     if (mesh.is_degenerate(t)) continue;
-    // Conservative: both axis ends farther than R from the triangle's plane, on one side.
+    // Conservative: the triangle's box apart from the axis's box grown by R (the candidates
+    // were found with the pair-list skin added, and the plate around the footprint is many
+    // triangles), or both axis ends farther than R from its plane, on one side.
+    const Aabb& box = mesh.triangle_aabb(t);
+    if ((box.lo.array() > reach_hi.array()).any() || (box.hi.array() < reach_lo.array()).any()) continue;
     const Vec3& n = mesh.face_normal(t);
     const Vec3& a = vtx[tri[t][0]];
     const double h0 = n.dot(start_local - a), h1 = n.dot(end_local - a);
@@ -358,11 +373,14 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     run.lo_edge = lo > 0.0;
     run.hi_edge = hi < A.length;
     mark_outside_nodes(model, run, [&](double s) { return R - h0 - s * slope; });
-    for_each_gauss_point(model, segment, lo, hi, [&](double s, double weight) {
-      const Vec3 p = start_local + s * dir_local;
-      const double height = h0 + s * slope;
-      add_point(s, weight, R - height, n, Vec3(p - height * n));
-    });
+    for_each_gauss_point(
+        model, segment, lo, hi,
+        [&](double s, double weight) {
+          const Vec3 p = start_local + s * dir_local;
+          const double height = h0 + s * slope;
+          add_point(s, weight, R - height, n, Vec3(p - height * n));
+        },
+        /*linear_overlap=*/true);
     // d is linear: its largest value is at an end of the contact (the point laws' delta).
     q.deepest = std::max(R - h0 - lo * slope, R - h0 - hi * slope);
     run.last = q.count;
