@@ -206,6 +206,9 @@ RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
 
   Summary summary = make_summary(sc, sim, log, wall, threads);
   summary.extra["thread_choice"] = thread_choice.reason;
+  // The plastic work of energy.dissipated.plastic comes from the laws' curves; this one from
+  // the contact forces (their difference: the discretisation of the history).
+  summary.extra["plastic_work_from_forces"] = sim.plastic_work_from_forces();
   if (exit_code == 3) summary.extra["unstable"] = failure;
   const std::vector<std::string> warnings = energy_release_warnings(m, sim.state());
   if (!warnings.empty()) summary.extra["warnings"] = warnings;

@@ -43,8 +43,8 @@ struct PointBranch {
 /// at a contact edge and the nearest point's value at a cut end) interpolated linearly at the
 /// history nodes of its segment inside the run. For the concave profiles of crossings, curved
 /// parts and tilts the interpolant lies below the profile, so a node never records more than
-/// its location reached. Only candidates that can change the node (past its d_max, or past the
-/// crack deformation) are kept.
+/// its location reached. Every node inside the run is a candidate (the plastic-work ledger
+/// counts the contacts at a location); the nodes just past the ends only where they raise it.
 void write_run_history(const Model& model, const State& state, const AxisQuadrature& q,
                        const AxisRun& run, const std::array<double, AxisQuadrature::kMaxPoints>& own,
                        const PairLaw& law, int partner, std::vector<HistoryCandidate>& history) {
@@ -71,9 +71,10 @@ void write_run_history(const Model& model, const State& state, const AxisQuadrat
       const double u = s1 > s0 ? (sj - s0) / (s1 - s0) : 1.0;
       d = (1.0 - u) * own[i - 1] + u * own[i];
     }
+    // Every node inside the run, raising or not: the plastic-work ledger counts the contacts
+    // that load a location (PlasticWorkLedger).
     const int station = run.segment * k + j;
-    if (d <= state.d_max[station] && (d <= law.crack_deformation)) continue;
-    history.push_back({station, d, law.crack_deformation, static_cast<std::int16_t>(partner)});
+    history.push_back({station, d, law.crack_deformation, static_cast<std::int16_t>(partner), 0});
   }
   // The nodes just past the ends: the signed continuation of the profile (negative past an
   // edge), in the share of the deformation the end point has.
@@ -85,7 +86,7 @@ void write_run_history(const Model& model, const State& state, const AxisQuadrat
     // Interpolation support only: it never cracks a location the contact does not reach.
     if (d > state.d_max[station])
       history.push_back({station, d, std::numeric_limits<double>::infinity(),
-                         static_cast<std::int16_t>(partner)});
+                         static_cast<std::int16_t>(partner), 1});
   };
   outside(run.lo_out_node, run.lo_out_overlap, run.first);
   outside(run.hi_out_node, run.hi_out_overlap, run.last - 1);

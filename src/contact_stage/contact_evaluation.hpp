@@ -29,6 +29,7 @@ struct HistoryCandidate {
   double deformation = 0.0;       // m, this stem's own part
   double crack_deformation = 0.0; // m, of the law that produced it
   std::int16_t partner = -1;      // partner index of the law (for d_p output)
+  std::uint8_t support = 0;       // 1: a node just past a run end (interpolation support only)
 };
 
 struct ContactResult {

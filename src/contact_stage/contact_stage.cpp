@@ -11,6 +11,7 @@
 #include "collision/broadphase.hpp"
 #include "contact_stage/contact_evaluation.hpp"
 #include "contact_stage/contact_matrix.hpp"
+#include "contact_stage/plastic_work_field.hpp"
 #include "collision/link_mesh_bvh.hpp"
 #include "model/machine_model.hpp"
 #include "model/simulation_unstable.hpp"
@@ -34,9 +35,11 @@ class DemContactStage final : public ContactStage {
   explicit DemContactStage(const Model& model);
   ContactPower compute(const Model& model, State& state, StageTimer& timer, double dt) override;
   void update_history(const Model& model, State& state) override;
-  double plastic_work(const Model&, const State&) const override {
-    // Energy balance of the elastic normal forces: W_absorbed + E(0) - E(t) (physics.md §5);
-    // E(0) is that of contacts overlapping at the start (a plate placed pressing the stems).
+  double plastic_work(const Model&, const State&) const override { return plastic_work_.total(); }
+  double plastic_work_from_forces() const override {
+    // The work the elastic normal forces absorbed less what they store: W_absorbed + E(0) -
+    // E(t); E(0) is that of contacts overlapping at the start (a plate placed pressing the
+    // stems). A cross-check of plastic_work(), which the law's curves give.
     return absorbed_elastic_work_ + initial_elastic_energy_ - stored_elastic_energy_;
   }
   const std::vector<LinkLoad>& link_loads() const override { return link_loads_; }
@@ -94,6 +97,7 @@ class DemContactStage final : public ContactStage {
   double stored_elastic_energy_ = 0.0;  // J, now
   double initial_elastic_energy_ = 0.0;  // J, at the first compute (the initial state)
   bool computed_ = false;                // compute() has run: initial_elastic_energy_ is set
+  PlasticWorkLedger plastic_work_;       // from the laws' curves
 };
 
 DemContactStage::DemContactStage(const Model& model) {
@@ -374,7 +378,11 @@ parallel_for(n, [&](long s) {
 }
 
 void DemContactStage::update_history(const Model& model, State& state) {
-  (void)model;
+  if (matrix_) {
+    std::vector<const std::vector<HistoryCandidate>*> lists;
+    for (const auto& history : history_by_thread_) lists.push_back(&history.items);
+    plastic_work_.add_step(model, *matrix_, state, lists);  // before the history is raised
+  }
   // Each thread raises the stations of its own range, reading every thread's candidates.
   std::size_t candidates = 0;
   for (const auto& history : history_by_thread_) candidates += history.items.size();
@@ -384,7 +392,7 @@ void DemContactStage::update_history(const Model& model, State& state) {
     const auto [first, last] = thread_block(stations, omp_get_num_threads(), omp_get_thread_num());
     for (const auto& history : history_by_thread_)
       apply_history(history.items, state, static_cast<int>(first), static_cast<int>(last));
-    });
+  });
 }
 
 double DemContactStage::residual_deformation(const Model& model, const State& state,

@@ -37,8 +37,13 @@ class ContactStage {
                                double dt) = 0;
   /// Raises the plastic history (d_max, damage) with the deformations of the last compute().
   virtual void update_history(const Model& model, State& state) = 0;
-  /// Plastic work dissipated so far (J), a function of the history.
+  /// Plastic work dissipated so far (J), from the laws' curves and the history
+  /// (PlasticWorkField), not from the contact forces.
   virtual double plastic_work(const Model& model, const State& state) const = 0;
+  /// The same from the contact forces: the work the elastic normal forces absorbed less what
+  /// they store now (J). Differs from plastic_work() by the discretisation (and by a law whose
+  /// forces disagree with its curves).
+  virtual double plastic_work_from_forces() const = 0;
   /// Load cell per moving machine link (MachineModel::moving_links order), last compute().
   virtual const std::vector<LinkLoad>& link_loads() const = 0;
   /// World pose of every machine link at the last compute() (empty without a machine).

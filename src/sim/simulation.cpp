@@ -37,6 +37,10 @@ double Simulation::plastic_work() const {
   return contacts_ ? contacts_->plastic_work(*model_, state_) : 0.0;
 }
 
+double Simulation::plastic_work_from_forces() const {
+  return contacts_ ? contacts_->plastic_work_from_forces() : 0.0;
+}
+
 void Simulation::compute_forces(double dt) {
   const Model& m = *model_;
   State& s = state_;

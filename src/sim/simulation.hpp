@@ -31,8 +31,10 @@ class Simulation {
   const std::vector<LinkLoad>& link_loads() const;
   /// Joint results of the last step (moments, energies).
   const std::vector<JointResult>& joint_results() const { return joint_results_; }
-  /// Plastic work (J) so far.
+  /// Plastic work (J) so far, from the laws' curves and the history.
   double plastic_work() const;
+  /// The same from the contact forces (J): absorbed work less stored energy (a cross-check).
+  double plastic_work_from_forces() const;
   /// World poses of the machine links (empty without a machine).
   const std::vector<Eigen::Isometry3d>& link_poses() const;
   /// Residual deformation d_p (m) of a history station.

@@ -74,6 +74,8 @@ class PressedPair {
   }
   const Scenario& scenario() const { return scenario_; }
   const Model& model() const { return *built_.model; }
+  /// The ledger's plastic work (J), from the laws' curves and the history.
+  double plastic_work() const { return stage_->plastic_work(*built_.model, built_.state); }
 
  private:
   Scenario scenario_;
@@ -183,6 +185,33 @@ TEST(CrossingHistory, ErrorShrinksAsHistoryNodesAreRefined) {
   }
   for (std::size_t i = 1; i < errors.size(); ++i) EXPECT_LT(errors[i], errors[i - 1]);
   EXPECT_LT(errors.back(), 0.25 * errors.front());
+}
+
+// physics.md §5 / issue 10 item 5: the plastic work the ledger books comes from the law's
+// curves (the area between the virgin curve and each location's unloading branch), not from
+// the contact forces. Reference computed here: the work the press did on the pair,
+// integral F d(delta) over a load-unload-reload-unload path (trapezoid over the steps), all
+// of it dissipated once the stems are apart again. The two must agree: a law whose forces
+// disagreed with its curves would not.
+TEST(CrossingHistory, PlasticWorkFromTheCurvesEqualsTheWorkOfThePress) {
+  const auto path = load_path({0.0, 3.0e-4, 1.0e-4, 4.0e-4, 0.0}, 60);
+  for (const double phi_deg : {90.0, 30.0}) {
+    SCOPED_TRACE("phi = " + std::to_string(phi_deg) + " deg");
+    PressedPair pair({"simulation.history_stations=32"});
+    double work = 0.0, previous_force = 0.0, previous_delta = 0.0;  // J, N, m
+    for (const double delta : path) {
+      const double force = pair.press(phi_deg * kPi / 180.0, delta);
+      work += 0.5 * (force + previous_force) * (delta - previous_delta);
+      previous_force = force;
+      previous_delta = delta;
+    }
+    std::printf("crossed pair, phi %.0f: press work %.6g J, ledger %.6g J\n", phi_deg, work,
+                pair.plastic_work());
+    ASSERT_GT(work, 0.0);
+    // Measured 0.55 % (90 deg) and 0.1 % (30 deg) at 32 nodes per segment: the nodal sum of
+    // the ledger against the chord's Gauss points (2.5 % / 0.5 % at the automatic 12 nodes).
+    EXPECT_NEAR(pair.plastic_work() / work, 1.0, 0.01);
+  }
 }
 
 TEST(CrossingHistory, ForcesDoNotDependOnWhichStemHasTheLowerId) {
