@@ -6,6 +6,6 @@ add_library(stemsim_contact_stage STATIC
   contact_matrix.cpp
   contact_setup.cpp
   contact_stage.cpp
-  plastic_work_field.cpp)
+  plastic_work_ledger.cpp)
 target_link_libraries(stemsim_contact_stage PUBLIC stemsim_model stemsim_stems stemsim_collision
   stemsim_contact OpenMP::OpenMP_CXX)

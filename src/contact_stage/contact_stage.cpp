@@ -11,7 +11,7 @@
 #include "collision/broadphase.hpp"
 #include "contact_stage/contact_evaluation.hpp"
 #include "contact_stage/contact_matrix.hpp"
-#include "contact_stage/plastic_work_field.hpp"
+#include "contact_stage/plastic_work_ledger.hpp"
 #include "collision/link_mesh_bvh.hpp"
 #include "model/machine_model.hpp"
 #include "model/simulation_unstable.hpp"
