@@ -102,6 +102,7 @@ Summary make_summary(const Scenario& sc, const Simulation& sim, const SensorLog&
   out.energy.damping = e.dissipated_damping;
   out.energy.friction = e.dissipated_friction;
   out.energy.plastic = e.dissipated_plastic;
+  out.energy.fracture = e.dissipated_fracture;
   out.energy.external_work = e.external_work;
   const double scale = std::max({std::abs(e.external_work), e.kinetic + e.elastic() + e.dissipated(),
                                  std::abs(e.initial_total), 1e-300});

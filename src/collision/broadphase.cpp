@@ -153,7 +153,7 @@ void Broadphase::rebuild(const Model& model, const State& state,
   end1_at_rebuild_.resize(n);
   tree.volumes.resize(n);
   const double grow = 0.5 * skin_;  // each side grows by half the skin: pairs within skin
-parallel_for(n, [&](long i) {
+  parallel_for(n, [&](long i) {
     const Vec3 half = state.orientation[i] * Vec3(seg.half_length[i], 0, 0);
     const Vec3 e0 = state.position[i] - half, e1 = state.position[i] + half;
     end0_at_rebuild_[i] = e0;

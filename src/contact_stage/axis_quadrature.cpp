@@ -264,7 +264,7 @@ int flat_region(const TriangleMesh& mesh, const Vec3& p0, const Vec3& p1, const 
 void compute_segment_axes(const Model& model, const State& state, std::vector<SegmentAxis>& axes) {
   const auto n = static_cast<long>(model.segments.size());
   axes.resize(n);
-parallel_for(n, [&](long s) {
+  parallel_for(n, [&](long s) {
     const Vec3 dir = state.orientation[s] * Vec3::UnitX();
     const double h = model.segments.half_length[s];
     axes[s] = {state.position[s] - h * dir, dir, 2.0 * h};

@@ -147,7 +147,7 @@ void DemContactStage::carry_springs(const std::vector<std::pair<std::uint64_t, V
   springs_.assign(contact_count(), Vec3::Zero());
   if (old_springs.empty()) return;
   const auto n = static_cast<long>(contact_count());
-parallel_for(n, [&](long k) {
+  parallel_for(n, [&](long k) {
     const std::uint64_t key = contact_key(static_cast<std::size_t>(k));
     const auto it = std::lower_bound(old_springs.begin(), old_springs.end(), key,
                                      [](const auto& e, std::uint64_t x) { return e.first < x; });
@@ -342,7 +342,7 @@ void DemContactStage::report_pass_through(const Model& model, const State& state
 
 void DemContactStage::gather(const Model& model, State& state, ContactPower& power) {
   const auto n = static_cast<long>(model.segments.size());
-parallel_for(n, [&](long s) {
+  parallel_for(n, [&](long s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = seg_offsets_[s]; e < seg_offsets_[s + 1]; ++e) {
       const int k = seg_entries_[e] / 2;

@@ -15,10 +15,13 @@ struct EnergyLedger {
   double dissipated_friction = 0.0;  // J: friction work less what its springs store now
   double friction_work = 0.0;        // J, work of friction on the relative motion so far
   double dissipated_plastic = 0.0;   // J
+  double dissipated_fracture = 0.0;  // J, bending energy released when joints lose stiffness
   double external_work = 0.0;        // J, gravity, point loads and machines on the stems
   double initial_total = 0.0;        // J, kinetic + elastic at t = 0
   double elastic() const { return elastic_joints + elastic_contacts; }
-  double dissipated() const { return dissipated_damping + dissipated_friction + dissipated_plastic; }
+  double dissipated() const {
+    return dissipated_damping + dissipated_friction + dissipated_plastic + dissipated_fracture;
+  }
   /// E_kin + E_el + E_diss - W_ext - E_0: zero for a closed balance (physics.md §5).
   double imbalance() const { return kinetic + elastic() + dissipated() - external_work - initial_total; }
 };

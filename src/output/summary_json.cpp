@@ -79,7 +79,8 @@ json summary_to_json(const Summary& s) {
               {"dissipated",
                {{"damping", number(s.energy.damping)},
                 {"friction", number(s.energy.friction)},
-                {"plastic", number(s.energy.plastic)}}},
+                {"plastic", number(s.energy.plastic)},
+                {"fracture", number(s.energy.fracture)}}},
               {"external_work", number(s.energy.external_work)},
               {"balance_error", number(s.energy.balance_error)}};
   json expect = json::array();

@@ -17,6 +17,7 @@ struct EnergySummary {
   double damping = 0.0;        // J, dissipated by viscous damping (contact, joint, global)
   double friction = 0.0;       // J, dissipated by friction
   double plastic = 0.0;        // J, dissipated by plastic crushing
+  double fracture = 0.0;       // J, bending energy released by damage and buckling
   double external_work = 0.0;  // J, done by machines, loads and gravity on the stems
   double balance_error = 0.0;  // relative: |E_in - E_stored - E_dissipated| / max(E)
 };

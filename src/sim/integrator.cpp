@@ -18,7 +18,7 @@ Vec3 world_inertia_times(const Quat& q, const Vec3& inertia_body, const Vec3& v)
 
 void update_angular_velocity(const Model& model, State& state) {
   const auto n = static_cast<long>(model.segments.size());
-parallel_for(n, [&](long i) {
+  parallel_for(n, [&](long i) {
     state.angular_velocity[i] = world_inverse_inertia_times(
         state.orientation[i], model.segments.inertia_body[i], state.angular_momentum[i]);
   });
@@ -33,7 +33,7 @@ void angular_momentum_from_velocity(const Model& model, State& state) {
 
 void kick(const Model& model, State& state, double dt_half) {
   const auto n = static_cast<long>(model.segments.size());
-parallel_for(n, [&](long i) {
+  parallel_for(n, [&](long i) {
     state.velocity[i] += state.force[i] * (dt_half / model.segments.mass[i]);
     state.angular_momentum[i] += state.torque[i] * dt_half;
     state.angular_velocity[i] = world_inverse_inertia_times(
@@ -43,7 +43,7 @@ parallel_for(n, [&](long i) {
 
 void drift(const Model& model, State& state, double dt) {
   const auto n = static_cast<long>(model.segments.size());
-parallel_for(n, [&](long i) {
+  parallel_for(n, [&](long i) {
     state.position[i] += state.velocity[i] * dt;
     state.orientation[i] =
         (quat_from_rotation_vector(state.angular_velocity[i] * dt) * state.orientation[i])

@@ -83,18 +83,20 @@ JointResult evaluate_joint(const JointParams& joint, double bending_factor, cons
   r.energy += 0.5 * theta.dot(elastic);
   r.damping_power += spin_mid.dot(viscous);
   r.bending_moment = std::hypot(elastic.y(), elastic.z());
+  r.bending_energy = 0.5 * (theta.y() * elastic.y() + theta.z() * elastic.z());
+  r.bending_factor = bending_factor;
   return r;
 }
 
 void apply_joint_forces(const Model& model, State& state, std::vector<JointResult>& results) {
   const auto joint_count = static_cast<long>(model.joints.size());
   results.resize(model.joints.size());
-parallel_for(joint_count, [&](long j) {
+  parallel_for(joint_count, [&](long j) {
     const auto& joint = model.joints[j];
     results[j] = evaluate_joint(joint, joint_bending_factor(joint, state, j), state);
   });
   const auto segment_count = static_cast<long>(model.segments.size());
-parallel_for(segment_count, [&](long s) {
+  parallel_for(segment_count, [&](long s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = model.joint_offsets[s]; e < model.joint_offsets[s + 1]; ++e) {
       const int entry = model.joint_entries[e];
@@ -115,13 +117,26 @@ parallel_for(segment_count, [&](long s) {
 void update_joint_buckling(const Model& model, const std::vector<JointResult>& results,
                            State& state) {
   const auto n = static_cast<long>(model.joints.size());
-parallel_for(n, [&](long j) {
+  parallel_for(n, [&](long j) {
     const auto& joint = model.joints[j];
     if (joint.critical_moment > 0.0 && !state.joint_buckled[j] &&
         results[j].bending_moment > joint.critical_moment) {
       state.joint_buckled[j] = 1;
     }
   });
+}
+
+double bending_energy_released(const Model& model, const std::vector<JointResult>& results,
+                               const State& state) {
+  if (results.size() != model.joints.size()) return 0.0;
+  double released = 0.0;  // in joint order: the same sum for any thread count
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    const JointResult& r = results[j];
+    if (r.bending_energy <= 0.0 || r.bending_factor <= 0.0) continue;
+    const double factor = joint_bending_factor(model.joints[j], state, j);
+    if (factor < r.bending_factor) released += r.bending_energy * (1.0 - factor / r.bending_factor);
+  }
+  return released;
 }
 
 }  // namespace stemsim

@@ -15,6 +15,8 @@ struct JointResult {
   double energy = 0.0;           // J, stored in the springs
   double damping_power = 0.0;    // W, dissipated by the dampers (>= 0)
   double bending_moment = 0.0;   // N m, magnitude of the elastic bending moment
+  double bending_energy = 0.0;   // J, stored in the bending spring (part of energy)
+  double bending_factor = 1.0;   // the stiffness factor it was evaluated with
 };
 
 /// Effective bending stiffness factor of a joint: damage (bending_factor) and buckling.
@@ -32,5 +34,11 @@ void apply_joint_forces(const Model& model, State& state, std::vector<JointResul
 /// Marks joints whose bending moment passed their critical moment as buckled (physics.md §1).
 void update_joint_buckling(const Model& model, const std::vector<JointResult>& results,
                            State& state);
+
+/// Bending energy (J) the joints lose because their stiffness factor fell since `results`
+/// were evaluated (a location damaged or a joint buckled this step): the spring at the same
+/// rotation stores factor_new / factor_old of what it stored. Booked as dissipated.
+double bending_energy_released(const Model& model, const std::vector<JointResult>& results,
+                               const State& state);
 
 }  // namespace stemsim

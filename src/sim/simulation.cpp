@@ -95,6 +95,9 @@ void Simulation::step() {
       state_.energy.dissipated_plastic = contacts_->plastic_work(m, state_);
     }
     update_joint_buckling(m, joint_results_, state_);
+    // Damage and buckling lower joint stiffness at the rotation the joints have now: the
+    // bending energy that frees is gone from the springs (physics.md §5, booked).
+    state_.energy.dissipated_fracture += bending_energy_released(m, joint_results_, state_);
   });
   const EnergyLedger& e = state_.energy;
   if (!std::isfinite(e.kinetic)) check_finite();
