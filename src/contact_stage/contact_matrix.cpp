@@ -1,5 +1,8 @@
 #include "contact_stage/contact_matrix.hpp"
 
+#include <cstdint>
+#include <random>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -65,6 +68,56 @@ const FrictionSpec* pair_friction(const Scenario& sc, const Model& model, int ma
 
 }  // namespace
 
+namespace {
+
+/// The spec with its distribution-valued parameters drawn for one stem and partner: a
+/// generator of its own per (seed, stem, partner), so the draws do not depend on other
+/// sampling (stem geometry) or on the order stems are compiled in.
+ContactSpec drawn_for_stem(const ContactSpec& spec, std::uint64_t seed, std::size_t stem,
+                           std::size_t partner) {
+  ContactSpec out = spec;
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(stem), static_cast<std::uint32_t>(partner),
+                    0x636f6e74u /* "cont" */};
+  std::mt19937_64 rng(seq);
+  using F = SampledContactParameter::Field;
+  for (const SampledContactParameter& p : spec.sampled) {
+    const double v = p.distribution.sample(rng);
+    if (p.field == F::CrackDeformation) {
+      out.crack_deformation = v;
+      continue;
+    }
+    const bool loading = p.field == F::K_e || p.field == F::F_y || p.field == F::K_p ||
+                         p.field == F::D_touch || p.field == F::K_d;
+    auto set_in = [&](PlasticSetSpec& set) {
+      CurveSpec& c = set.loading.curve;
+      PlasticitySpec& pl = set.plasticity;
+      switch (p.field) {
+        case F::K_e: c.k_e = v; break;
+        case F::F_y: c.f_y = v; break;
+        case F::K_p: c.k_p = v; break;
+        case F::D_touch: c.d_touch = v; break;
+        case F::K_d: c.k_d = v; break;
+        case F::ElasticLimit: pl.elastic_limit = v; break;
+        case F::LambdaP: pl.lambda_p = v; break;
+        case F::UnloadExponent: pl.unload_exponent = v; break;
+        case F::CrackDeformation: break;
+      }
+    };
+    if (p.damaged_set) {
+      if (out.damaged) set_in(*out.damaged);
+      continue;
+    }
+    set_in(out.intact);
+    // A damaged set that inherits this block from the intact one inherits the draw too.
+    const bool inherits = loading ? !spec.damaged_own_loading : !spec.damaged_own_plasticity;
+    if (out.damaged && inherits) set_in(*out.damaged);
+  }
+  return out;
+}
+
+}  // namespace
+
 ContactMatrix::ContactMatrix(const Scenario& sc, const Model& model,
                              const std::vector<std::string>& link_materials) {
   for (const MaterialInfo& m : model.materials) partner_names_.push_back(m.spec.name);
@@ -101,11 +154,14 @@ ContactMatrix::ContactMatrix(const Scenario& sc, const Model& model,
         }
         continue;  // no stem-stem law for this pair: those stems do not interact
       }
-      const auto key = std::make_tuple(stem.material, static_cast<int>(p), section.outer_diameter,
-                                       section.wall_thickness);
+      // Parameters drawn per stem make every stem's law its own (no sharing by section).
+      const bool drawn = !it->second.sampled.empty();
+      const auto key = std::make_tuple(stem.material, static_cast<int>(p),
+                                       drawn ? static_cast<double>(s) : section.outer_diameter,
+                                       drawn ? -1.0 : section.wall_thickness);
       auto cached = cache.find(key);
       if (cached == cache.end()) {
-        const ContactSpec& spec = it->second;
+        const ContactSpec spec = drawn ? drawn_for_stem(it->second, model.seed, s, p) : it->second;
         PairLaw pl;
         pl.law = std::make_shared<const NormalLaw>(make_normal_law(spec, section, mat));
         pl.is_line_law = find_normal_model(spec).is_line_law;

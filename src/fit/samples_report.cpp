@@ -149,11 +149,9 @@ std::string distributions_yaml(const std::vector<std::string>& files,
   for (const auto& f : files) y << "#   " << f << "\n";
   y << "# Each parameter as {dist: normal|lognormal, mean, sd} (the scenario's distribution\n"
        "# syntax; lognormal where every value is positive and the sample skewness > 0.5; sd with\n"
-       "# n - 1). NOT a params file: the scenario reader takes distributions for stem geometry,\n"
-       "# not (yet) for contact parameters, and the simulator has one law per material pair.\n"
-       "# The params file next to it holds the means. To carry the spread into a scenario by\n"
-       "# hand, give several stem groups each its own material with parameters drawn from these\n"
-       "# (mind the correlations reported in the params file).\n";
+       "# n - 1). A params file: name it in a scenario's contact entry and every stem draws its\n"
+       "# own parameters (independently: the correlations reported in the params file next to\n"
+       "# it, which holds the means, are not carried).\n";
   std::map<std::string, std::vector<const ParameterColumn*>> blocks;  // "loading.curve" -> cols
   std::vector<std::string> order;
   for (const ParameterColumn& c : cols) {

@@ -28,15 +28,38 @@ void read_monotone_table(const YamlMap& m, const char* x_key, const char* y_key,
   }
 }
 
-CurveSpec read_curve(const YamlValue& value, double smallest_diameter) {
+/// Where the plastic-law readers put the parameters given as distributions, and which set
+/// (intact or damaged) they are reading.
+struct SampleSink {
+  std::vector<SampledContactParameter>* sampled = nullptr;
+  bool damaged_set = false;
+};
+
+/// A number, or a distribution drawn per stem (recorded in the sink; its mean returned).
+double sampled_number(const YamlMap& m, const char* key, const Range& range,
+                      std::optional<double> fallback, const SampleSink& sink,
+                      SampledContactParameter::Field field) {
+  if (!m.has(key) && fallback) return *fallback;
+  const YamlValue v = m.required(key);
+  if (!v.is_map()) return v.number(range);
+  SampledContactParameter p;
+  p.field = field;
+  p.damaged_set = sink.damaged_set;
+  p.distribution = read_distribution(v, range);
+  sink.sampled->push_back(p);
+  return p.distribution.nominal();
+}
+
+CurveSpec read_curve(const YamlValue& value, double smallest_diameter, const SampleSink& sink) {
   const YamlMap m = value.map();
   m.keys({"k_e", "f_y", "k_p", "d_touch", "k_d"});
   CurveSpec c;
-  c.k_e = m.number("k_e", Range::positive());
-  c.f_y = m.number("f_y", Range::positive());
-  c.k_p = m.number_or("k_p", Range::non_negative(), 0.0);
-  c.d_touch = m.number_or("d_touch", Range::non_negative(), 0.0);
-  c.k_d = m.number_or("k_d", Range::non_negative(), 0.0);
+  using F = SampledContactParameter::Field;
+  c.k_e = sampled_number(m, "k_e", Range::positive(), std::nullopt, sink, F::K_e);
+  c.f_y = sampled_number(m, "f_y", Range::positive(), std::nullopt, sink, F::F_y);
+  c.k_p = sampled_number(m, "k_p", Range::non_negative(), 0.0, sink, F::K_p);
+  c.d_touch = sampled_number(m, "d_touch", Range::non_negative(), 0.0, sink, F::D_touch);
+  c.k_d = sampled_number(m, "k_d", Range::non_negative(), 0.0, sink, F::K_d);
   if (smallest_diameter > 0.0 && c.d_touch > smallest_diameter)
     m.required("d_touch").fail(
         fmt::format("a d_touch <= the smallest outer diameter of the stems using this "
@@ -47,7 +70,7 @@ CurveSpec read_curve(const YamlValue& value, double smallest_diameter) {
 
 /// `loading`: exactly one of table / plate_test / curve; absent = derived from geometry.
 LoadingSpec read_loading(const std::optional<YamlValue>& value, const SourceRef& block,
-                         double smallest_diameter) {
+                         double smallest_diameter, const SampleSink& sink) {
   LoadingSpec l;
   if (!value) {
     l.form = LoadingSpec::Form::Derived;
@@ -78,12 +101,13 @@ LoadingSpec read_loading(const std::optional<YamlValue>& value, const SourceRef&
     const YamlValue c = m.required("curve");
     l.form = LoadingSpec::Form::Curve;
     l.source = c.source();
-    l.curve = read_curve(c, smallest_diameter);
+    l.curve = read_curve(c, smallest_diameter, sink);
   }
   return l;
 }
 
-PlasticitySpec read_plasticity(const std::optional<YamlValue>& value, const SourceRef& block) {
+PlasticitySpec read_plasticity(const std::optional<YamlValue>& value, const SourceRef& block,
+                               const SampleSink& sink) {
   PlasticitySpec p;
   p.source = block;
   p.source.key += ".plasticity";
@@ -91,8 +115,9 @@ PlasticitySpec read_plasticity(const std::optional<YamlValue>& value, const Sour
   p.source = value->source();
   const YamlMap m = value->map();
   m.keys({"elastic_limit", "lambda_p", "unload_exponent", "table"});
-  p.elastic_limit = m.number_or("elastic_limit", Range::non_negative(), 0.0);
-  p.unload_exponent = m.number_or("unload_exponent", Range::positive(), 1.0);
+  using F = SampledContactParameter::Field;
+  p.elastic_limit = sampled_number(m, "elastic_limit", Range::non_negative(), 0.0, sink, F::ElasticLimit);
+  p.unload_exponent = sampled_number(m, "unload_exponent", Range::positive(), 1.0, sink, F::UnloadExponent);
   if (const auto t = m.optional("table")) {
     const YamlMap tm = t->map();
     tm.keys({"d_max", "d_p"});
@@ -103,7 +128,7 @@ PlasticitySpec read_plasticity(const std::optional<YamlValue>& value, const Sour
             fmt::format("a residual deformation <= d_max ({})", p.table_d_max[i]));
     p.lambda_p = m.number_or("lambda_p", Range::half_open(0.0, 1.0), 0.0);
   } else {
-    p.lambda_p = m.number("lambda_p", Range::half_open(0.0, 1.0));
+    p.lambda_p = sampled_number(m, "lambda_p", Range::half_open(0.0, 1.0), std::nullopt, sink, F::LambdaP);
   }
   return p;
 }
@@ -125,10 +150,10 @@ DampingSpec read_damping(const std::optional<YamlValue>& value) {
 }
 
 PlasticSetSpec read_plastic_set(const YamlMap& m, const SourceRef& block,
-                                double smallest_diameter) {
+                                double smallest_diameter, const SampleSink& sink) {
   PlasticSetSpec s;
-  s.loading = read_loading(m.optional("loading"), block, smallest_diameter);
-  s.plasticity = read_plasticity(m.optional("plasticity"), block);
+  s.loading = read_loading(m.optional("loading"), block, smallest_diameter, sink);
+  s.plasticity = read_plasticity(m.optional("plasticity"), block, sink);
   return s;
 }
 
@@ -137,17 +162,22 @@ void read_damage(const YamlValue& value, const PlasticSetSpec& intact, double sm
   const YamlMap m = value.map();
   m.keys({"crack_deformation", "bending_factor", "damaged"});
   c.has_damage = true;
-  c.crack_deformation = m.number("crack_deformation", Range::positive());
+  c.crack_deformation = sampled_number(m, "crack_deformation", Range::positive(), std::nullopt,
+                                       SampleSink{&c.sampled, false},
+                                       SampledContactParameter::Field::CrackDeformation);
   c.bending_factor = m.number_or("bending_factor", Range::open_closed(0.0, 1.0), 1.0);
   if (const auto damaged = m.optional("damaged")) {
     // The damaged set: its own loading and/or plasticity; what it leaves out stays intact's.
     const YamlMap dm = damaged->map();
     dm.keys({"loading", "plasticity"});
     PlasticSetSpec set = intact;
+    const SampleSink sink{&c.sampled, true};
+    c.damaged_own_loading = dm.has("loading");
+    c.damaged_own_plasticity = dm.has("plasticity");
     if (dm.has("loading"))
-      set.loading = read_loading(dm.optional("loading"), damaged->source(), smallest_diameter);
+      set.loading = read_loading(dm.optional("loading"), damaged->source(), smallest_diameter, sink);
     if (dm.has("plasticity"))
-      set.plasticity = read_plasticity(dm.optional("plasticity"), damaged->source());
+      set.plasticity = read_plasticity(dm.optional("plasticity"), damaged->source(), sink);
     c.damaged = set;
   }
 }
@@ -167,7 +197,7 @@ ContactSpec read_block(const YamlValue& block, const std::optional<YamlValue>& e
     entry_model->fail(fmt::format("the model of the params file ({})", c.model));
   if (c.model == "plastic") {
     m.keys({"model", "loading", "plasticity", "damage", "damping"});
-    c.intact = read_plastic_set(m, c.source, smallest_diameter);
+    c.intact = read_plastic_set(m, c.source, smallest_diameter, SampleSink{&c.sampled, false});
     if (const auto damage = m.optional("damage"))
       read_damage(*damage, c.intact, smallest_diameter, c);
   } else {

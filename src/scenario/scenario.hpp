@@ -88,6 +88,15 @@ struct PlasticSetSpec {
   PlasticitySpec plasticity;
 };
 
+/// A plastic-law parameter given as a distribution (e.g. from `stemsim fit --distributions`):
+/// every stem draws its own value (the spec holds the distribution's mean).
+struct SampledContactParameter {
+  enum class Field { K_e, F_y, K_p, D_touch, K_d, ElasticLimit, LambdaP, UnloadExponent, CrackDeformation };
+  Field field = Field::K_e;
+  bool damaged_set = false;  // the damaged set's own loading/plasticity value
+  Distribution distribution;
+};
+
 struct ContactSpec {
   std::string model;           // "linear" | "hertz" | "plastic"
   double k = 0.0;              // linear: N/m ; hertz: N/m^1.5
@@ -97,6 +106,9 @@ struct ContactSpec {
   double bending_factor = 1.0;     // multiplies joint bending stiffness once damaged
   std::optional<PlasticSetSpec> damaged;  // own curve set; absent = the intact set
   DampingSpec damping;
+  std::vector<SampledContactParameter> sampled;  // drawn per stem (README "Contact laws")
+  bool damaged_own_loading = false;     // the damaged set gave its own loading block
+  bool damaged_own_plasticity = false;  // ... its own plasticity block
   SourceRef source;
 };
 

@@ -122,6 +122,32 @@ TEST(FitSamplesCli, TableMeanFileAndDistributions) {
   const std::string dist = test::read_text(dir / "fit" / "params.distributions.yaml");
   EXPECT_THAT(dist, HasSubstr("k_e: {dist: "));
   EXPECT_THAT(dist, HasSubstr("lambda_p: {dist: "));
+  // The distributions file is a params file: a scenario names it and every stem draws its own
+  // law from it (tests/plastic/sampled_law_test.cpp checks the draws).
+  const auto scenario = dir.write("fit/sampled.yaml", R"(name: sampled
+materials:
+  wheat:
+    wall_density: 1500
+    youngs_modulus: 5.0e9
+    shear_modulus: 4.0e8
+    contact:
+      wheat: {params: params.distributions.yaml}
+stems:
+  - material: wheat
+    count: 20
+    length: 0.01
+    outer_diameter: 0.0035
+    wall_thickness: 0.0005
+    segments: 2
+    placement: {type: fill, region: {box: [[0, 0, 0], [0.05, 0.05, 0.05]]}, orientation: random}
+simulation:
+  duration: 0.0001
+  time_step: auto
+output:
+  vtk: false
+)");
+  const auto run = run_stemsim("run " + scenario.string() + " --quiet --out " + (dir / "run").string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 
 struct BadCsv {
