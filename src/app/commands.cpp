@@ -20,6 +20,8 @@ int run_command(const RunCommand& cmd) {
   options.out_dir = cmd.out_dir;
   options.threads = cmd.threads;
   options.quiet = cmd.quiet;
+  options.resume = cmd.resume;
+  options.from = cmd.from;
   return run_scenario(sc, options).exit_code;
 }
 

@@ -11,8 +11,11 @@ struct RunCommand {
   std::vector<std::string> overrides;
   int threads = 0;
   bool quiet = false;
+  std::string resume;  // --resume CHECKPOINT
+  std::string from;    // --from CHECKPOINT
 };
-/// Exit code 0, 1 (expectation failed), 3 (unstable); throws InputError (2).
+/// Exit code 0, 1 (expectation failed), 3 (unstable), 4 (stopped by SIGINT/SIGTERM); throws
+/// InputError (2).
 int run_command(const RunCommand& cmd);
 
 struct CheckCommand {

@@ -26,6 +26,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "Threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--quiet", run.quiet, "No progress and no summary lines");
+  auto* resume_opt = run_cmd->add_option(
+      "--resume", run.resume, "Continue the run of this scenario from a checkpoint (bit-identical)");
+  run_cmd->add_option("--from", run.from,
+                      "Start from the stems (and their history) of another scenario's checkpoint")
+      ->excludes(resume_opt);
 
   CheckCommand check;
   auto* check_cmd = app.add_subcommand("check", "Validate a scenario and print the plan");

@@ -66,6 +66,8 @@ std::optional<nlohmann::json> read_finished_summary(const std::filesystem::path&
   try {
     nlohmann::json j = nlohmann::json::parse(in);
     if (!j.is_object() || !j.contains("scenario") || !j.contains("steps")) return std::nullopt;
+    // A partial summary (written at each checkpoint, or by a stopped run) is not finished.
+    if (j.contains("complete") && j["complete"] == false) return std::nullopt;
     return j;
   } catch (const std::exception&) {
     return std::nullopt;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -42,6 +43,9 @@ class DemContactStage final : public ContactStage {
   const std::vector<LinkLoad>& link_loads() const override { return link_loads_; }
   const std::vector<Eigen::Isometry3d>& link_poses() const override { return link_poses_; }
   double residual_deformation(const Model& model, const State& state, int station) const override;
+  ContactHistory history() const override;
+  void restore(const Model& model, State& state, const ContactHistory& history) override;
+  void carry_stem_springs(const ContactHistory& history) override;
 
  private:
   void update_machine(State& state);
@@ -94,6 +98,10 @@ class DemContactStage final : public ContactStage {
   double stored_elastic_energy_ = 0.0;  // J, now
   double initial_elastic_energy_ = 0.0;  // J, at the first compute (the initial state)
   bool computed_ = false;                // compute() has run: initial_elastic_energy_ is set
+  // The positions and link poses the pair list was built from (checkpoints rebuild it).
+  std::vector<Vec3> rebuild_position_;
+  std::vector<Quat> rebuild_orientation_;
+  std::vector<Eigen::Isometry3d> rebuild_link_poses_;
 };
 
 DemContactStage::DemContactStage(const Model& model) {
@@ -224,6 +232,60 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   through_.assign(link_contacts_.size(), 0);
   spring_keys_.resize(contact_count());
   for (std::size_t k = 0; k < contact_count(); ++k) spring_keys_[k] = contact_key(k);
+  rebuild_position_ = state.position;
+  rebuild_orientation_ = state.orientation;
+  rebuild_link_poses_ = link_poses_;
+}
+
+ContactHistory DemContactStage::history() const {
+  ContactHistory h;
+  h.built = computed_;
+  h.rebuild_position = rebuild_position_;
+  h.rebuild_orientation = rebuild_orientation_;
+  h.rebuild_link_poses = rebuild_link_poses_;
+  h.spring_keys = spring_keys_;
+  h.springs = springs_;
+  h.absorbed_elastic_work = absorbed_elastic_work_;
+  h.stored_elastic_energy = stored_elastic_energy_;
+  h.initial_elastic_energy = initial_elastic_energy_;
+  return h;
+}
+
+void DemContactStage::restore(const Model& model, State& state, const ContactHistory& h) {
+  if (h.built) {
+    // The list from the positions it was built from: the broadphase is fresh, so its first
+    // update rebuilds; candidate triangles are found from the same segment and link poses.
+    State at_rebuild;
+    at_rebuild.position = h.rebuild_position;
+    at_rebuild.orientation = h.rebuild_orientation;
+    link_poses_ = h.rebuild_link_poses;
+    springs_.clear();
+    spring_keys_.clear();
+    broadphase_->update(model, at_rebuild, link_poses_);
+    rebuild_contacts(model, at_rebuild);
+    if (spring_keys_ != h.spring_keys || h.springs.size() != spring_keys_.size()) {
+      throw std::runtime_error(fmt::format(
+          "the contact list rebuilt from the checkpoint ({} contacts) differs from the saved one "
+          "({} contacts)", spring_keys_.size(), h.spring_keys.size()));
+    }
+    springs_ = h.springs;
+  }
+  absorbed_elastic_work_ = h.absorbed_elastic_work;
+  stored_elastic_energy_ = h.stored_elastic_energy;
+  initial_elastic_energy_ = h.initial_elastic_energy;
+  computed_ = h.built;
+  update_machine(state);  // link poses and velocities of now (a pure function of the time)
+}
+
+void DemContactStage::carry_stem_springs(const ContactHistory& h) {
+  // rebuild_contacts carries springs_ by spring_keys_ into the new list.
+  springs_.clear();
+  spring_keys_.clear();
+  for (std::size_t k = 0; k < h.spring_keys.size() && k < h.springs.size(); ++k) {
+    if (!ContactHistory::is_stem_pair(h.spring_keys[k])) continue;
+    spring_keys_.push_back(h.spring_keys[k]);
+    springs_.push_back(h.springs[k]);
+  }
 }
 
 ContactPower DemContactStage::compute(const Model& model, State& state, StageTimer& timer,

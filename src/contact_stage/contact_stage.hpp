@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "contact_stage/contact_history.hpp"
 #include "model/model.hpp"
 #include "model/stage_timer.hpp"
 #include "model/state.hpp"
@@ -46,6 +47,16 @@ class ContactStage {
   /// Residual deformation d_p (m) of a history station.
   virtual double residual_deformation(const Model& model, const State& state,
                                       int station) const = 0;
+
+  /// Checkpoints: the history the stage carries across steps (ContactHistory).
+  virtual ContactHistory history() const = 0;
+  /// A fresh stage made to continue from `history` at `state` (its pair list rebuilt from the
+  /// saved positions, its springs and energies set), as if it had run to there. Throws
+  /// std::runtime_error when the rebuilt list does not match the saved one.
+  virtual void restore(const Model& model, State& state, const ContactHistory& history) = 0;
+  /// A fresh stage that carries the stem-pair springs of `history` (by key) into its first
+  /// pair list (`--from`: a bed's friction history under another machine).
+  virtual void carry_stem_springs(const ContactHistory& history) = 0;
 };
 
 /// The stage for a model (null when the model has neither contacts nor machine).

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "core/atomic_file.hpp"
@@ -23,7 +25,7 @@ void SensorLog::add(const SensorSample& sample) {
   samples_.push_back(sample);
 }
 
-std::string SensorLog::format() const {
+std::string SensorLog::header() const {
   std::string out = "time";
   for (const std::string& link : link_names_) {
     for (const char* column : {"position", "fx", "fy", "fz", "tx", "ty", "tz"}) {
@@ -31,20 +33,49 @@ std::string SensorLog::format() const {
     }
   }
   out += '\n';
-  for (const SensorSample& s : samples_) {
-    out += exact_number(s.time);
-    for (std::size_t i = 0; i < link_names_.size(); ++i) {
-      out += ',' + exact_number(s.position[i]);
-      for (int k = 0; k < 3; ++k) out += ',' + exact_number(s.force[i][k]);
-      for (int k = 0; k < 3; ++k) out += ',' + exact_number(s.torque[i][k]);
-    }
-    out += '\n';
+  return out;
+}
+
+std::string SensorLog::row(const SensorSample& s) const {
+  std::string out = exact_number(s.time);
+  for (std::size_t i = 0; i < link_names_.size(); ++i) {
+    out += ',' + exact_number(s.position[i]);
+    for (int k = 0; k < 3; ++k) out += ',' + exact_number(s.force[i][k]);
+    for (int k = 0; k < 3; ++k) out += ',' + exact_number(s.torque[i][k]);
   }
+  out += '\n';
+  return out;
+}
+
+std::string SensorLog::format() const {
+  std::string out = header();
+  for (const SensorSample& s : samples_) out += row(s);
   return out;
 }
 
 void SensorLog::write(const std::filesystem::path& path) const {
   write_file_atomically(path, format());
+}
+
+SensorCsvFile::SensorCsvFile(const std::filesystem::path& path, const SensorLog& log)
+    : path_(path) {
+  write_file_atomically(path, log.format());
+  file_ = std::fopen(path.c_str(), "ab");
+  if (file_ == nullptr) {
+    throw std::runtime_error(fmt::format("cannot append to {}: {}", path.string(), std::strerror(errno)));
+  }
+}
+
+SensorCsvFile::~SensorCsvFile() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void SensorCsvFile::append(const SensorLog& log, const SensorSample& sample) {
+  // One write per row, then a flush: the file only ever ends in a whole line.
+  const std::string line = log.row(sample);
+  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0) {
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path_.string(), std::strerror(errno)));
+  }
 }
 
 double SensorLog::peak_axial_force(std::size_t link_index, const Vec3& axis_world) const {

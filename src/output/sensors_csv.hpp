@@ -1,6 +1,8 @@
 #pragma once
 // sensors.csv (interface.md "Outputs"): position, force and torque of every moving link over
-// time. Samples are kept in memory (a few numbers per link per record) and written at once.
+// time. Samples are kept in memory (a few numbers per link per record, for the summary's peaks
+// and plots) and SensorCsvFile writes them record by record, so a killed run keeps them.
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,6 +23,9 @@ class SensorLog {
   /// (the seven columns repeated per link, in construction order), then one row per sample
   /// with 17 significant digits.
   std::string format() const;
+  /// The header line and one sample's row (each with its '\n'), as format() writes them.
+  std::string header() const;
+  std::string row(const SensorSample& sample) const;
 
   /// Writes format() to `path` atomically; throws naming the path on failure.
   void write(const std::filesystem::path& path) const;
@@ -36,6 +41,25 @@ class SensorLog {
  private:
   std::vector<std::string> link_names_;
   std::vector<SensorSample> samples_;
+};
+
+/// sensors.csv growing record by record: every row is written whole and flushed, so a run
+/// killed at any point leaves a file of whole lines (the header and the records so far).
+class SensorCsvFile {
+ public:
+  /// Writes the log's header and its samples so far atomically to `path` (replacing what a
+  /// killed run left there), then keeps the file open for appending. Throws naming the path.
+  SensorCsvFile(const std::filesystem::path& path, const SensorLog& log);
+  ~SensorCsvFile();
+  SensorCsvFile(const SensorCsvFile&) = delete;
+  SensorCsvFile& operator=(const SensorCsvFile&) = delete;
+
+  /// Appends the log's row of `sample` and flushes it. Throws naming the path on failure.
+  void append(const SensorLog& log, const SensorSample& sample);
+
+ private:
+  std::filesystem::path path_;
+  std::FILE* file_ = nullptr;
 };
 
 }  // namespace stemsim

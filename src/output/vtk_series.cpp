@@ -18,6 +18,14 @@ VtkSeries::VtkSeries(const std::filesystem::path& out_dir) : dir_(out_dir / "vtk
   }
 }
 
+VtkSeries::VtkSeries(const std::filesystem::path& out_dir, Frames stems, Frames links)
+    : VtkSeries(out_dir) {
+  stems_ = std::move(stems);
+  links_ = std::move(links);
+  write_file_atomically(dir_ / "stems.pvd", format_pvd(stems_));
+  write_file_atomically(dir_ / "links.pvd", format_pvd(links_));
+}
+
 void VtkSeries::write_frame(double time, const std::vector<SegmentRecord>& segments,
                             const std::vector<SurfaceRecord>& surfaces) {
   const std::size_t frame = frames_written();

@@ -18,16 +18,24 @@ class VtkSeries {
   /// that fails.
   explicit VtkSeries(const std::filesystem::path& out_dir);
 
+  /// (time s, file name) of each frame, in frame order.
+  using Frames = std::vector<std::pair<double, std::string>>;
+  /// A series continued from frames already written (a resumed run): the .pvd files are
+  /// rewritten to list exactly those, so frames a killed run wrote after them are replaced.
+  VtkSeries(const std::filesystem::path& out_dir, Frames stems, Frames links);
+
   /// Writes frame number frames_written() at `time` (s). Throws naming the path on failure.
   void write_frame(double time, const std::vector<SegmentRecord>& segments,
                    const std::vector<SurfaceRecord>& surfaces);
 
   std::size_t frames_written() const { return stems_.size(); }
   const std::filesystem::path& directory() const { return dir_; }  // DIR/vtk
+  const Frames& stems_frames() const { return stems_; }
+  const Frames& links_frames() const { return links_; }
 
  private:
   std::filesystem::path dir_;
-  std::vector<std::pair<double, std::string>> stems_, links_;  // (time s, file name)
+  Frames stems_, links_;
 };
 
 }  // namespace stemsim

@@ -34,9 +34,10 @@ SimulationSpec read_simulation(const YamlValue& value) {
 
 OutputSpec read_output(const YamlValue& value) {
   const YamlMap m = value.map();
-  m.keys({"every", "vtk", "plots", "probes"});
+  m.keys({"every", "vtk", "plots", "probes", "checkpoint_every"});
   OutputSpec o;
   o.every = m.number_or("every", Range::non_negative(), 0.0);
+  o.checkpoint_every = m.number_or("checkpoint_every", Range::non_negative(), 0.0);
   if (const auto v = m.optional("vtk")) o.vtk = v->boolean();
   if (const auto v = m.optional("plots")) o.plots = v->boolean();
   if (const auto probes = m.optional("probes")) {

@@ -227,6 +227,7 @@ struct OutputSpec {
   bool vtk = true;
   bool plots = true;
   std::vector<ProbeSpec> probes;
+  double checkpoint_every = 0.0;  // s of simulated time between checkpoints (0 = none)
 };
 
 /// One `expect:` entry (interface.md "Regression, sweeps, reports"): a summary metric against a
@@ -259,6 +260,9 @@ struct Scenario {
   SimulationSpec simulation;
   OutputSpec output;
   std::vector<ExpectSpec> expect;
+  /// Hash of the resolved content (the YAML after --set overrides, params files, URDF, motion
+  /// tables; not output.checkpoint_every): a checkpoint resumes only the scenario it came from.
+  std::string content_hash;
   /// Line of every key read (dotted path -> 1-based line), for messages raised after parsing.
   std::map<std::string, int> key_lines;
   int line_of(const std::string& key) const {

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 
+#include "core/content_hash.hpp"
 #include "core/input_error.hpp"
+#include "core/read_whole_file.hpp"
 #include "scenario/overrides.hpp"
 #include "scenario/section_readers.hpp"
 #include "scenario/yaml_document.hpp"
@@ -45,6 +47,21 @@ std::map<std::string, double> smallest_diameters(const std::vector<StemGroupSpec
     if (!inserted) it->second = std::min(it->second, d);
   }
   return out;
+}
+
+/// Hash of what the run depends on: the scenario tree after the overrides (without
+/// output.checkpoint_every, which changes no result), the params files as overridden, the
+/// machine's URDF and the motion tables, byte for byte.
+std::string content_hash(const YamlDocument& doc, const ParamsDocuments& params, const Scenario& s) {
+  YAML::Node root = YAML::Clone(doc.root);
+  if (root.IsMap() && root["output"] && root["output"].IsMap()) root["output"].remove("checkpoint_every");
+  ContentHash h;
+  h.field(YAML::Dump(root));
+  for (const auto& [key, params_doc] : params.documents()) h.field(key).field(YAML::Dump(params_doc.root));
+  if (!s.machine_file.empty()) h.field(read_whole_file(s.machine_file));
+  for (const MotionSpec& m : s.motion)
+    if (!m.profile.table_file.empty()) h.field(read_whole_file(m.profile.table_file));
+  return h.hex();
 }
 
 }  // namespace
@@ -105,6 +122,7 @@ Scenario read_scenario(const std::filesystem::path& file,
   if (const auto v = top.optional("output")) s.output = read_output(*v);
   if (const auto v = top.optional("expect"))
     for (const auto& item : v->items()) s.expect.push_back(read_expect(item, doc.dir));
+  s.content_hash = content_hash(doc, params, s);
   return s;
 }
 

@@ -34,6 +34,8 @@ class ParamsDocuments {
   /// to.
   YamlDocument& get(const std::string& contact_key, const YamlValue& params,
                     const std::filesystem::path& base_dir);
+  /// Every file loaded so far, by contact key.
+  const std::map<std::string, YamlDocument>& documents() const { return docs_; }
 
  private:
   std::map<std::string, YamlDocument> docs_;

@@ -11,10 +11,35 @@ namespace stemsim {
 Simulation::Simulation(std::shared_ptr<const Model> model, State initial)
     : model_(std::move(model)), state_(std::move(initial)) {
   contacts_ = make_contact_stage(*model_);
-  // Forces at t = 0 for the first half kick, and the initial energy.
+  start();
+}
+
+Simulation::Simulation(std::shared_ptr<const Model> model, State initial,
+                       const ContactHistory& carried)
+    : model_(std::move(model)), state_(std::move(initial)) {
+  contacts_ = make_contact_stage(*model_);
+  if (contacts_) contacts_->carry_stem_springs(carried);
+  start();
+}
+
+Simulation::Simulation(std::shared_ptr<const Model> model, SimulationSnapshot snapshot)
+    : model_(std::move(model)), state_(std::move(snapshot.state)) {
+  contacts_ = make_contact_stage(*model_);
+  if (contacts_) contacts_->restore(*model_, state_, snapshot.contacts);
+}
+
+void Simulation::start() {
+  // Forces at the start for the first half kick, and the initial energy.
   compute_forces(0.0);
   state_.energy.kinetic = kinetic_energy(*model_, state_);
   state_.energy.initial_total = state_.energy.kinetic + state_.energy.elastic();
+}
+
+SimulationSnapshot Simulation::snapshot() const {
+  SimulationSnapshot s;
+  s.state = state_;
+  if (contacts_) s.contacts = contacts_->history();
+  return s;
 }
 
 Simulation::~Simulation() = default;

@@ -14,9 +14,23 @@
 
 namespace stemsim {
 
+/// Everything a simulation carries from one step to the next (checkpoints, src/checkpoint).
+struct SimulationSnapshot {
+  State state;
+  ContactHistory contacts;
+};
+
 class Simulation {
  public:
+  /// A run from `initial`: forces and energies are evaluated at its time.
   Simulation(std::shared_ptr<const Model> model, State initial);
+  /// Same, with the stem-pair friction springs of `carried` kept where those pairs touch
+  /// (`--from`: a bed's stems and history under another scenario's machine).
+  Simulation(std::shared_ptr<const Model> model, State initial, const ContactHistory& carried);
+  /// A run continued from a snapshot of one with the same model: the next step() is the one
+  /// the original run took next, bit for bit (no force evaluation here: the snapshot's forces
+  /// are those of its last step).
+  Simulation(std::shared_ptr<const Model> model, SimulationSnapshot snapshot);
   ~Simulation();
 
   /// Advances one time step (velocity Verlet):
@@ -25,6 +39,8 @@ class Simulation {
 
   const Model& model() const { return *model_; }
   const State& state() const { return state_; }
+  /// The state and contact history now, for a checkpoint.
+  SimulationSnapshot snapshot() const;
   const StageTimer& timer() const { return timer_; }
   StageTimer& timer() { return timer_; }
   /// Load cells of the moving machine links from the last step.
@@ -41,6 +57,8 @@ class Simulation {
  private:
   /// All force stages at the current positions; returns the power bookkeeping.
   void compute_forces(double dt_for_energy);
+  /// Forces at t of the initial state and the initial energy.
+  void start();
   void check_finite() const;
 
   std::shared_ptr<const Model> model_;

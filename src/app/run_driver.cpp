@@ -1,0 +1,279 @@
+#include "app/run_driver.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "app/energy_release_check.hpp"
+#include "app/expectation_check.hpp"
+#include "app/output_records.hpp"
+#include "app/progress.hpp"
+#include "app/run_summary.hpp"
+#include "app/stop_signal.hpp"
+#include "checkpoint/checkpoint_refusal.hpp"
+#include "core/input_error.hpp"
+#include "output/stems_csv.hpp"
+#include "output/summary_json.hpp"
+#include "sim/model_builder.hpp"
+
+namespace stemsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The stems of `from` (positions, velocities, plastic history, buckled joints) in `state`,
+/// whose machine and time stay those of the new scenario.
+void take_stems(const State& from, State& state) {
+  state.position = from.position;
+  state.orientation = from.orientation;
+  state.velocity = from.velocity;
+  state.angular_momentum = from.angular_momentum;
+  state.angular_velocity = from.angular_velocity;
+  state.d_max = from.d_max;
+  state.damaged = from.damaged;
+  state.d_max_partner = from.d_max_partner;
+  state.joint_buckled = from.joint_buckled;
+}
+
+Checkpoint read_fitting_checkpoint(const fs::path& file, const char* option,
+                                   const CheckpointHeader& now, bool resume) {
+  Checkpoint c = read_checkpoint(file);
+  const std::string why = resume ? resume_refusal(c.header, now) : from_refusal(c.header, now);
+  if (!why.empty()) {
+    throw InputError(file.string(), 0, option,
+                     resume ? "a checkpoint of this scenario" : "a checkpoint with the same stems",
+                     "a checkpoint that does not fit: " + why);
+  }
+  return c;
+}
+
+/// A summary number (null where it was not finite).
+double number_or_nan(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
+}  // namespace
+
+RunDriver::RunDriver(const Scenario& sc, const RunOptions& options) : sc_(sc), options_(options) {
+  if (!options.resume.empty() && !options.from.empty())
+    throw InputError("--resume", 0, "", "either --resume or --from, not both");
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  threads_ = omp_get_max_threads();
+  BuiltScenario built = build_scenario(sc);  // throws InputError before anything is written
+  check_probes(sc, *built.model);
+  const CheckpointHeader now = make_checkpoint_header(sc, *built.model, built.state);
+  const double every = sc.output.checkpoint_every;
+  if (!options.resume.empty()) {
+    Checkpoint c = read_fitting_checkpoint(options.resume, "--resume", now, true);
+    sim_ = std::make_unique<Simulation>(built.model, std::move(c.simulation));
+    resumed_ = std::move(c.run);
+    next_record_ = resumed_->next_record;
+    next_checkpoint_ = every > 0.0 ? resumed_->next_checkpoint : 0.0;
+    // A checkpoint_every changed since (it is not part of the scenario hash): the next one due.
+    if (every > 0.0 && !(next_checkpoint_ > sim_->state().time))
+      next_checkpoint_ = (std::floor(sim_->state().time / every) + 1.0) * every;
+    checkpoints_written_ = resumed_->checkpoints_written;
+    last_checkpoint_step_ = sim_->state().step;
+    probe_start_ = resumed_->probe_start;
+    driver_ = resumed_->driver;
+    wall_before_ = resumed_->wall_seconds;
+  } else if (!options.from.empty()) {
+    const Checkpoint c = read_fitting_checkpoint(options.from, "--from", now, false);
+    take_stems(c.simulation.state, built.state);
+    sim_ = std::make_unique<Simulation>(built.model, std::move(built.state), c.simulation.contacts);
+  } else {
+    sim_ = std::make_unique<Simulation>(built.model, std::move(built.state));
+  }
+  if (!resumed_) {
+    probe_start_ = probe_positions(sc, *sim_);
+    next_record_ = sim_->model().output_every;
+    next_checkpoint_ = every;
+  }
+}
+
+RunDriver::~RunDriver() = default;
+
+void RunDriver::open_outputs(const std::optional<RunProgress>& resumed) {
+  fs::create_directories(options_.out_dir);
+  log_ = std::make_unique<SensorLog>(moving_link_names(sim_->model()));
+  if (resumed) {
+    if (resumed->link_names != log_->link_names())
+      throw InputError(options_.resume.string(), 0, "--resume", "the sensors of this scenario",
+                       fmt::format("{} links", resumed->link_names.size()));
+    for (const SensorSample& s : resumed->samples) log_->add(s);
+  }
+  // sensors.csv and the .pvd files are rewritten to what the checkpoint knew: rows and frames
+  // a killed run wrote after it are replaced as the run gets there again.
+  if (!log_->link_names().empty()) sensors_.emplace(options_.out_dir / "sensors.csv", *log_);
+  if (sc_.output.vtk) {
+    if (resumed)
+      vtk_.emplace(options_.out_dir, resumed->vtk_stems, resumed->vtk_links);
+    else
+      vtk_.emplace(options_.out_dir);
+  }
+}
+
+void RunDriver::record() {
+  sim_->timer().time(Stage::Output, [&] {
+    if (!log_->link_names().empty()) {
+      const SensorSample s = sensor_sample(*sim_);
+      log_->add(s);
+      sensors_->append(*log_, s);
+    }
+    if (vtk_) vtk_->write_frame(sim_->state().time, segment_records(*sim_), surface_records(*sim_));
+  });
+}
+
+RunProgress RunDriver::progress() const {
+  RunProgress p;
+  p.next_record = next_record_;
+  p.next_checkpoint = next_checkpoint_;
+  p.checkpoints_written = checkpoints_written_;
+  p.link_names = log_->link_names();
+  p.samples = log_->samples();
+  if (vtk_) {
+    p.vtk_stems = vtk_->stems_frames();
+    p.vtk_links = vtk_->links_frames();
+  }
+  p.probe_start = probe_start_;
+  p.wall_seconds = wall_seconds();
+  p.driver = driver_;
+  return p;
+}
+
+void RunDriver::write_checkpoint() {
+  sim_->timer().time(Stage::Output, [&] {
+    Checkpoint c;
+    c.header = make_checkpoint_header(sc_, sim_->model(), sim_->state());
+    c.simulation = sim_->snapshot();
+    ++checkpoints_written_;
+    c.run = progress();
+    const fs::path dir = options_.out_dir / "checkpoints";
+    fs::create_directories(dir);
+    const fs::path file = dir / fmt::format("checkpoint-{:06d}.ckpt", checkpoints_written_);
+    stemsim::write_checkpoint(file, c);
+    last_checkpoint_step_ = sim_->state().step;
+    // The summary of the run so far, marked incomplete (a sweep does not take it as finished).
+    nlohmann::json doc = summary_document(wall_seconds());
+    doc["complete"] = false;
+    write_summary(options_.out_dir / "summary.json", doc);
+    if (!options_.quiet)
+      fmt::print("checkpoint: {} (t = {:.6g} s, step {})\n", file.string(), sim_->state().time,
+                 sim_->state().step);
+  });
+}
+
+double RunDriver::wall_seconds() const {
+  return wall_before_ +
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+nlohmann::json RunDriver::summary_document(double wall) const {
+  Summary summary = make_summary(sc_, *sim_, *log_, wall, threads_);
+  const std::vector<std::string> warnings = energy_release_warnings(sim_->model(), sim_->state());
+  if (!warnings.empty()) summary.extra["warnings"] = warnings;
+  nlohmann::json doc = summary_to_json(summary);
+  const nlohmann::json probes = probes_json(sc_, probe_start_, probe_positions(sc_, *sim_));
+  if (!probes.empty()) doc["probes"] = probes;
+  return doc;
+}
+
+void RunDriver::advance() {
+  const Model& m = sim_->model();
+  const double every = sc_.output.checkpoint_every;
+  ProgressLine progress(!options_.quiet, m.duration);
+  while (sim_->state().time < m.duration - 0.5 * m.time_step) {
+    sim_->step();
+    if (sim_->state().time >= next_record_ - 0.5 * m.time_step) {
+      record();
+      next_record_ += m.output_every;
+    }
+    if (every > 0.0 && sim_->state().time >= next_checkpoint_ - 0.5 * m.time_step) {
+      next_checkpoint_ += every;
+      write_checkpoint();
+    }
+    progress.update(sim_->state().time, sim_->state().step);
+    if ((stop_signal_ = StopSignals::received()) != 0) break;
+  }
+  progress.finish();
+}
+
+RunOutcome RunDriver::run() {
+  const Model& m = sim_->model();
+  if (!options_.quiet) {
+    fmt::print("stemsim {}: scenario '{}', {} stems, {} segments, time step {:.4g} s "
+               "(stable limit {:.4g} s), {} thread(s)\n",
+               STEMSIM_VERSION, sc_.name, m.stems.size(), m.segments.size(), m.time_step,
+               m.time_step_limit, threads_);
+    if (resumed_)
+      fmt::print("resuming from {} at t = {:.6g} s (step {})\n", options_.resume.string(),
+                 sim_->state().time, sim_->state().step);
+    if (!options_.from.empty())
+      fmt::print("stems from {}\n", options_.from.string());
+  }
+  StopSignals signals;
+  start_ = std::chrono::steady_clock::now();
+  open_outputs(resumed_);
+  if (!resumed_) record();
+  int exit_code = 0;
+  std::string failure;
+  try {
+    advance();
+  } catch (const SimulationUnstable& e) {
+    exit_code = kExitUnstable;
+    failure = e.what();
+  }
+  if (exit_code == 0 && stop_signal_ != 0) exit_code = kExitStopped;
+  return finish(exit_code, failure);
+}
+
+RunOutcome RunDriver::finish(int exit_code, const std::string& failure) {
+  const Model& m = sim_->model();
+  // A checkpoint at the end: to resume a stopped run, or to start others from this bed.
+  const bool stopped = exit_code == kExitStopped;
+  if (exit_code != kExitUnstable && (stopped || sc_.output.checkpoint_every > 0.0) &&
+      last_checkpoint_step_ != sim_->state().step)
+    write_checkpoint();
+  const double wall = wall_seconds();
+  nlohmann::json doc = summary_document(wall);
+  if (exit_code == kExitUnstable) doc["extra"]["unstable"] = failure;
+  doc["complete"] = !stopped;
+  if (stopped) doc["stopped"] = stop_signal_ == SIGINT ? "SIGINT" : "SIGTERM";
+
+  if (exit_code != kExitUnstable) write_stems_csv(options_.out_dir / "stems.csv", segment_records(*sim_));
+  if (!log_->link_names().empty() && sc_.output.plots) write_force_plots(options_.out_dir, *sim_, *log_);
+  bool all_passed = true;
+  std::optional<InputError> expect_error;
+  if (!stopped) {
+    // Expectations are evaluated on the summary document and the sensors.csv written; a
+    // metric or column that does not exist is bad input (exit 2) once summary.json is written.
+    const ExpectationOutcome checked = check_run_expectations(sc_, doc, options_.out_dir);
+    doc["expect"] = checked.json;
+    all_passed = checked.all_passed;
+    expect_error = checked.error;
+  }
+  write_summary(options_.out_dir / "summary.json", doc);
+  if (expect_error) throw *expect_error;
+  if (exit_code == 0 && !all_passed) exit_code = kExitExpectationFailed;
+  if (!options_.quiet) {
+    const double steps = static_cast<double>(sim_->state().step);
+    fmt::print("done: {} steps in {:.3g} s wall ({:.3g} segment-steps/s), energy balance error "
+               "{:.2e}; outputs in {}\n",
+               sim_->state().step, wall,
+               wall > 0 ? static_cast<double>(m.segments.size()) * steps / wall : 0.0,
+               number_or_nan(doc["energy"]["balance_error"]), options_.out_dir.string());
+    for (const auto& [link, f] : doc["peak_force"].items())
+      fmt::print("  peak_force.{} = {:.6g} N\n", link, number_or_nan(f));
+  }
+  if (doc["extra"].contains("warnings"))
+    for (const auto& w : doc["extra"]["warnings"]) fmt::print(stderr, "warning: {}: {}\n", sc_.file, w.get<std::string>());
+  if (!failure.empty()) fmt::print(stderr, "error: {}\n", failure);
+  if (stopped)
+    fmt::print(stderr, "stopped by {} at t = {:.6g} s (step {}); resume with --resume {}\n",
+               doc["stopped"].get<std::string>(), sim_->state().time, sim_->state().step,
+               (options_.out_dir / "checkpoints" /
+                fmt::format("checkpoint-{:06d}.ckpt", checkpoints_written_)).string());
+  return RunOutcome{exit_code, doc};
+}
+
+}  // namespace stemsim
