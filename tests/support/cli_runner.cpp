@@ -23,6 +23,8 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
+std::string stemsim_binary() { return STEMSIM_BINARY; }
+
 CliResult run_command(const std::string& command) {
   CliResult r;
   FILE* pipe = ::popen(command.c_str(), "r");

@@ -11,6 +11,9 @@ struct CliResult {
   std::string err;     // stderr with run_stemsim_args; empty with run_stemsim
 };
 
+/// The path of the built stemsim binary.
+std::string stemsim_binary();
+
 /// Runs `command` through the shell; `output` gets its stdout.
 CliResult run_command(const std::string& command);
 
