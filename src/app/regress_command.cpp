@@ -52,10 +52,13 @@ void check_run(RegressRun& run, bool reference_may_be_missing) {
   run.results.clear();
   const fs::path summary_file = run.out_dir / "summary.json";
   const bool have_summary = fs::exists(summary_file);
-  if (run.run_exit == 3 || !have_summary) {
+  // A stopped run's summary is partial: its numbers are not the run's results.
+  if (run.run_exit == 3 || run.run_exit == kExitStopped || !have_summary) {
     const std::string why =
         run.run_exit == 3
             ? "the run became unstable: " + first_error_line(run.log)
+            : run.run_exit == kExitStopped
+            ? "the run was stopped by a signal before its end: " + first_error_line(run.log)
             : fmt::format("the run ended with exit code {}: {}", run.run_exit, first_error_line(run.log));
     for (const ExpectSpec& x : run.scenario.expect) run.results.push_back(error_result(x, why));
     if (run.run_exit == kExitBadInput) run.bad_input = true;
@@ -148,7 +151,7 @@ int regress_command(const RegressCommand& cmd) {
   if (cmd.update) {
     for (RegressRun& r : runs) {
       if (r.run_exit != 0 && r.run_exit != 1 && !fs::exists(r.out_dir / "summary.json")) continue;
-      if (r.run_exit == 3) continue;
+      if (r.run_exit == 3 || r.run_exit == kExitStopped) continue;
       try {
         for (const std::string& line : update_expectations(r)) fmt::print("update: {}\n", line);
         r.scenario = read_scenario(r.file);

@@ -106,11 +106,33 @@ void RunDriver::open_outputs(const std::optional<RunProgress>& resumed) {
   // a killed run wrote after it are replaced as the run gets there again.
   if (!log_->link_names().empty()) sensors_.emplace(options_.out_dir / "sensors.csv", *log_);
   if (sc_.output.vtk) {
-    if (resumed)
+    if (resumed) {
+      copy_earlier_frames(*resumed);
       vtk_.emplace(options_.out_dir, resumed->vtk_stems, resumed->vtk_links);
-    else
+    } else {
       vtk_.emplace(options_.out_dir);
+    }
   }
+}
+
+void RunDriver::copy_earlier_frames(const RunProgress& resumed) const {
+  // Resumed into another folder: the frames before the checkpoint are those of the run that
+  // wrote it (<run>/checkpoints/<file> -> <run>/vtk/), copied so the .pvd names only files that
+  // exist. A frame that cannot be found there is named in a warning.
+  const fs::path from = fs::absolute(options_.resume).parent_path().parent_path() / "vtk";
+  const fs::path to = options_.out_dir / "vtk";
+  fs::create_directories(to);
+  std::error_code ec;
+  if (!fs::is_directory(from, ec) || fs::equivalent(from, to, ec)) return;
+  int missing = 0;
+  for (const auto* frames : {&resumed.vtk_stems, &resumed.vtk_links}) {
+    for (const auto& [time, name] : *frames) {
+      if (!fs::copy_file(from / name, to / name, fs::copy_options::overwrite_existing, ec)) ++missing;
+    }
+  }
+  if (missing > 0)
+    fmt::print(stderr, "warning: {} VTK frames before the checkpoint were not found in {}\n",
+               missing, from.string());
 }
 
 void RunDriver::record() {

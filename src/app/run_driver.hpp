@@ -32,6 +32,7 @@ class RunDriver {
 
  private:
   void open_outputs(const std::optional<RunProgress>& resumed);
+  void copy_earlier_frames(const RunProgress& resumed) const;
   /// Steps until the end, a stop signal or instability (SimulationUnstable escapes).
   void advance();
   void record();

@@ -28,6 +28,7 @@ enum ExitCode : int {
   kExitExpectationFailed = 1,
   kExitBadInput = 2,
   kExitUnstable = 3,
+  kExitStopped = 4,  // `run` stopped by SIGINT/SIGTERM: outputs so far and a checkpoint written
 };
 
 }  // namespace stemsim

@@ -101,6 +101,36 @@ fs::path checkpoint_file(const fs::path& out, int n) {
   return out / "checkpoints" / name;
 }
 
+/// Every line of `text` ends in '\n' and has as many fields as the header.
+void expect_whole_csv_lines(const std::string& text) {
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  const auto columns = std::count(line.begin(), line.end(), ',');
+  int rows = 0;
+  while (std::getline(in, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << "row " << rows << ": " << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 0);
+}
+
+/// The .pvd is a whole XML document and names only frames that exist.
+void expect_valid_pvd(const fs::path& pvd) {
+  const std::string text = read_text(pvd);
+  ASSERT_NE(text.find("</VTKFile>"), std::string::npos) << text;
+  std::size_t at = 0, frames = 0;
+  while ((at = text.find("file=\"", at)) != std::string::npos) {
+    at += 6;
+    const std::string name = text.substr(at, text.find('"', at) - at);
+    EXPECT_TRUE(fs::exists(pvd.parent_path() / name)) << name;
+    ++frames;
+  }
+  EXPECT_GT(frames, 0u);
+}
+
 class Restart : public ::testing::Test {
  protected:
   fs::path scenario(double duration = 0.05, double checkpoint_every = 0.02) {
@@ -180,7 +210,10 @@ TEST_P(ResumeOnThreads, MidRunCheckpointContinuesBitIdentically) {
   EXPECT_EQ(without_wall_time(summary_of(full)), without_wall_time(summary_of(resumed)));
   EXPECT_EQ(summary_of(resumed)["complete"], true);
   // The resumed run's VTK series lists every frame, the ones before the checkpoint included.
+  // (copied from the checkpoint's run folder where they were written).
   EXPECT_EQ(read_text(full / "vtk" / "stems.pvd"), read_text(resumed / "vtk" / "stems.pvd"));
+  expect_valid_pvd(resumed / "vtk" / "stems.pvd");
+  expect_valid_pvd(resumed / "vtk" / "links.pvd");
   // Its own checkpoints go on numbering after the one it started from.
   EXPECT_TRUE(fs::exists(checkpoint_file(resumed, 2)));
   EXPECT_FALSE(fs::exists(checkpoint_file(resumed, 1)));
@@ -242,36 +275,6 @@ TEST_F(Restart, FromCheckpointStartsAnotherScenarioFromTheCrushedStems) {
   EXPECT_NE(read_text(dir_ / "fresh" / "stems.csv"), read_text(dir_ / "from" / "stems.csv"));
   EXPECT_EQ(ff["simulated_time"].get<double>(), fs_["simulated_time"].get<double>());
   EXPECT_GT(c.simulation.state.time, 0.0);
-}
-
-/// Every line of `text` ends in '\n' and has as many fields as the header.
-void expect_whole_csv_lines(const std::string& text) {
-  ASSERT_FALSE(text.empty());
-  EXPECT_EQ(text.back(), '\n');
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  const auto columns = std::count(line.begin(), line.end(), ',');
-  int rows = 0;
-  while (std::getline(in, line)) {
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << "row " << rows << ": " << line;
-    ++rows;
-  }
-  EXPECT_GT(rows, 0);
-}
-
-/// The .pvd is a whole XML document and names only frames that exist.
-void expect_valid_pvd(const fs::path& pvd) {
-  const std::string text = read_text(pvd);
-  ASSERT_NE(text.find("</VTKFile>"), std::string::npos) << text;
-  std::size_t at = 0, frames = 0;
-  while ((at = text.find("file=\"", at)) != std::string::npos) {
-    at += 6;
-    const std::string name = text.substr(at, text.find('"', at) - at);
-    EXPECT_TRUE(fs::exists(pvd.parent_path() / name)) << name;
-    ++frames;
-  }
-  EXPECT_GT(frames, 0u);
 }
 
 TEST_F(Restart, SigkillAfterTheFirstCheckpointLeavesWholeOutputs) {
