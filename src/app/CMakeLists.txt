@@ -1,4 +1,5 @@
-add_library(stemsim_app STATIC commands.cpp output_records.cpp progress.cpp run_scenario.cpp run_summary.cpp run_driver.cpp stop_signal.cpp
+add_library(stemsim_app STATIC commands.cpp output_records.cpp progress.cpp thread_choice.cpp
+  run_scenario.cpp run_summary.cpp run_driver.cpp stop_signal.cpp
   energy_release_check.cpp
   fit_command.cpp
   fit_validation.cpp

@@ -11,6 +11,7 @@
 #include "app/progress.hpp"
 #include "app/run_summary.hpp"
 #include "app/stop_signal.hpp"
+#include "app/thread_choice.hpp"
 #include "checkpoint/checkpoint_refusal.hpp"
 #include "core/input_error.hpp"
 #include "output/stems_csv.hpp"
@@ -58,8 +59,10 @@ RunDriver::RunDriver(const Scenario& sc, const RunOptions& options) : sc_(sc), o
   if (!options.resume.empty() && !options.from.empty())
     throw InputError("--resume", 0, "", "either --resume or --from, not both");
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  threads_ = omp_get_max_threads();
   BuiltScenario built = build_scenario(sc);  // throws InputError before anything is written
+  thread_choice_ = choose_threads(options.threads, built.model->segments.size());
+  omp_set_num_threads(thread_choice_.threads);
+  threads_ = thread_choice_.threads;
   check_probes(sc, *built.model);
   const CheckpointHeader now = make_checkpoint_header(sc, *built.model, built.state);
   const double every = sc.output.checkpoint_every;
@@ -192,6 +195,7 @@ double RunDriver::wall_seconds() const {
 
 nlohmann::json RunDriver::summary_document(double wall) const {
   Summary summary = make_summary(sc_, *sim_, *log_, wall, threads_);
+  summary.extra["thread_choice"] = thread_choice_.reason;
   const std::vector<std::string> warnings = energy_release_warnings(sim_->model(), sim_->state());
   if (!warnings.empty()) summary.extra["warnings"] = warnings;
   nlohmann::json doc = summary_to_json(summary);
@@ -224,9 +228,9 @@ RunOutcome RunDriver::run() {
   const Model& m = sim_->model();
   if (!options_.quiet) {
     fmt::print("stemsim {}: scenario '{}', {} stems, {} segments, time step {:.4g} s "
-               "(stable limit {:.4g} s), {} thread(s)\n",
+               "(stable limit {:.4g} s), {} thread(s) ({})\n",
                STEMSIM_VERSION, sc_.name, m.stems.size(), m.segments.size(), m.time_step,
-               m.time_step_limit, threads_);
+               m.time_step_limit, threads_, thread_choice_.reason);
     if (resumed_)
       fmt::print("resuming from {} at t = {:.6g} s (step {})\n", options_.resume.string(),
                  sim_->state().time, sim_->state().step);

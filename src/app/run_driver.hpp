@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/run_scenario.hpp"
+#include "app/thread_choice.hpp"
 #include "checkpoint/checkpoint.hpp"
 #include "output/sensors_csv.hpp"
 #include "output/vtk_series.hpp"
@@ -46,6 +47,7 @@ class RunDriver {
   const Scenario& sc_;
   RunOptions options_;
   int threads_ = 1;
+  ThreadChoice thread_choice_;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<SensorLog> log_;
   std::optional<SensorCsvFile> sensors_;
