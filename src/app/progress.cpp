@@ -6,9 +6,11 @@
 
 namespace stemsim {
 
-ProgressLine::ProgressLine(bool enabled, double duration)
+ProgressLine::ProgressLine(bool enabled, double duration, double start_time, std::int64_t start_step)
     : enabled_(enabled && ::isatty(STDOUT_FILENO)),
       duration_(duration),
+      start_time_(start_time),
+      start_step_(start_step),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
@@ -18,8 +20,9 @@ void ProgressLine::update(double time, std::int64_t steps) {
   if (now - last_ < std::chrono::milliseconds(250)) return;
   last_ = now;
   const double wall = std::chrono::duration<double>(now - start_).count();
-  const double rate = wall > 0 ? steps / wall : 0.0;
-  const double eta = time > 0 ? wall * (duration_ - time) / time : 0.0;
+  const double done = time - start_time_;
+  const double rate = wall > 0 ? static_cast<double>(steps - start_step_) / wall : 0.0;
+  const double eta = done > 0 ? wall * (duration_ - time) / done : 0.0;
   std::printf("\r  t = %.4g / %.4g s   %.3g steps/s   ETA %.0f s   ", time, duration_, rate, eta);
   std::fflush(stdout);
 }

@@ -8,13 +8,16 @@ namespace stemsim {
 class ProgressLine {
  public:
   /// Shown only when `enabled` and stdout is a terminal.
-  ProgressLine(bool enabled, double duration);
+  /// A resumed run starts at `start_time` (s) and `start_step`: rates and ETA count from there.
+  ProgressLine(bool enabled, double duration, double start_time = 0.0, std::int64_t start_step = 0);
   void update(double time, std::int64_t steps);
   void finish();
 
  private:
   bool enabled_;
   double duration_;
+  double start_time_;
+  std::int64_t start_step_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

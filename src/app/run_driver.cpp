@@ -38,10 +38,34 @@ void take_stems(const State& from, State& state) {
   state.joint_buckled = from.joint_buckled;
 }
 
+/// The first State vector whose length differs between a checkpoint and the built model.
+std::string state_size_refusal(const State& saved, const State& built) {
+  const auto check = [](const char* what, std::size_t a, std::size_t b) {
+    return a == b ? std::string() : fmt::format("its state has {} {}, this model {}", a, what, b);
+  };
+  for (const std::string& why :
+       {check("positions", saved.position.size(), built.position.size()),
+        check("orientations", saved.orientation.size(), built.orientation.size()),
+        check("velocities", saved.velocity.size(), built.velocity.size()),
+        check("angular momenta", saved.angular_momentum.size(), built.angular_momentum.size()),
+        check("angular velocities", saved.angular_velocity.size(), built.angular_velocity.size()),
+        check("forces", saved.force.size(), built.force.size()),
+        check("torques", saved.torque.size(), built.torque.size()),
+        check("history stations", saved.d_max.size(), built.d_max.size()),
+        check("damage flags", saved.damaged.size(), built.damaged.size()),
+        check("history partners", saved.d_max_partner.size(), built.d_max_partner.size()),
+        check("joint flags", saved.joint_buckled.size(), built.joint_buckled.size())})
+    if (!why.empty()) return why;
+  return "";
+}
+
 Checkpoint read_fitting_checkpoint(const fs::path& file, const char* option,
-                                   const CheckpointHeader& now, bool resume) {
+                                   const CheckpointHeader& now, const State& built, bool resume) {
   Checkpoint c = read_checkpoint(file);
-  const std::string why = resume ? resume_refusal(c.header, now) : from_refusal(c.header, now);
+  std::string why = resume ? resume_refusal(c.header, now) : from_refusal(c.header, now);
+  if (why.empty()) why = state_size_refusal(c.simulation.state, built);
+  if (why.empty() && resume && c.simulation.state.machine_position.size() != built.machine_position.size())
+    why = "its machine state differs in size from this scenario's";
   if (!why.empty()) {
     throw InputError(file.string(), 0, option,
                      resume ? "a checkpoint of this scenario" : "a checkpoint with the same stems",
@@ -67,7 +91,10 @@ RunDriver::RunDriver(const Scenario& sc, const RunOptions& options) : sc_(sc), o
   const CheckpointHeader now = make_checkpoint_header(sc, *built.model, built.state);
   const double every = sc.output.checkpoint_every;
   if (!options.resume.empty()) {
-    Checkpoint c = read_fitting_checkpoint(options.resume, "--resume", now, true);
+    Checkpoint c = read_fitting_checkpoint(options.resume, "--resume", now, built.state, true);
+    if (c.run.link_names != moving_link_names(*built.model))
+      throw InputError(options.resume.string(), 0, "--resume", "the sensors of this scenario",
+                       fmt::format("{} other links", c.run.link_names.size()));
     sim_ = std::make_unique<Simulation>(built.model, std::move(c.simulation));
     resumed_ = std::move(c.run);
     next_record_ = resumed_->next_record;
@@ -81,7 +108,7 @@ RunDriver::RunDriver(const Scenario& sc, const RunOptions& options) : sc_(sc), o
     driver_ = resumed_->driver;
     wall_before_ = resumed_->wall_seconds;
   } else if (!options.from.empty()) {
-    const Checkpoint c = read_fitting_checkpoint(options.from, "--from", now, false);
+    const Checkpoint c = read_fitting_checkpoint(options.from, "--from", now, built.state, false);
     take_stems(c.simulation.state, built.state);
     sim_ = std::make_unique<Simulation>(built.model, std::move(built.state), c.simulation.contacts);
   } else {
@@ -99,12 +126,8 @@ RunDriver::~RunDriver() = default;
 void RunDriver::open_outputs(const std::optional<RunProgress>& resumed) {
   fs::create_directories(options_.out_dir);
   log_ = std::make_unique<SensorLog>(moving_link_names(sim_->model()));
-  if (resumed) {
-    if (resumed->link_names != log_->link_names())
-      throw InputError(options_.resume.string(), 0, "--resume", "the sensors of this scenario",
-                       fmt::format("{} links", resumed->link_names.size()));
+  if (resumed)
     for (const SensorSample& s : resumed->samples) log_->add(s);
-  }
   // sensors.csv and the .pvd files are rewritten to what the checkpoint knew: rows and frames
   // a killed run wrote after it are replaced as the run gets there again.
   if (!log_->link_names().empty()) sensors_.emplace(options_.out_dir / "sensors.csv", *log_);
@@ -207,7 +230,7 @@ nlohmann::json RunDriver::summary_document(double wall) const {
 void RunDriver::advance() {
   const Model& m = sim_->model();
   const double every = sc_.output.checkpoint_every;
-  ProgressLine progress(!options_.quiet, m.duration);
+  ProgressLine progress(!options_.quiet, m.duration, sim_->state().time, sim_->state().step);
   while (sim_->state().time < m.duration - 0.5 * m.time_step) {
     sim_->step();
     if (sim_->state().time >= next_record_ - 0.5 * m.time_step) {
