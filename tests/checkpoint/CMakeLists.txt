@@ -1,4 +1,5 @@
-add_executable(checkpoint_tests checkpoint_file_test.cpp restart_cli_test.cpp)
+add_executable(checkpoint_tests checkpoint_file_test.cpp restart_cli_test.cpp
+  simulation_snapshot_test.cpp)
 target_link_libraries(checkpoint_tests PRIVATE stemsim_checkpoint stemsim_scenario stemsim_test_support
   GTest::gtest_main)
 add_dependencies(checkpoint_tests stemsim)

@@ -4,10 +4,10 @@
 // checkpoint that does not fit is refused with exit 2; a killed run keeps whole outputs; a
 // SIGTERM ends the run with everything written and a checkpoint to resume from.
 //
-// The scenario: two crossed layers of six straws on the plate press, pressed, partly released
-// and pressed again by a table motion, with friction against the plates and between the
-// straws: by the first checkpoint (t = 0.02 s) the crossings have plastic history and the
-// friction springs hold force.
+// The scenario (crossed_bed.hpp): two crossed layers of six straws on the plate press, pressed,
+// partly released and pressed again, with friction against the plates and between the straws:
+// by the first checkpoint (t = 0.02 s) the crossings have plastic history and the friction
+// springs hold force.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "checkpoint/checkpoint.hpp"
+#include "crossed_bed.hpp"
 #include "cli_runner.hpp"
 #include "repo_paths.hpp"
 #include "temp_dir.hpp"
@@ -34,58 +35,6 @@ namespace {
 namespace fs = std::filesystem;
 using stemsim::test::read_text;
 using stemsim::test::run_stemsim_args;
-using stemsim::test::source_path;
-
-std::string scenario_text(double duration, double checkpoint_every) {
-  const std::string press = source_path("machines/plate-press").string();
-  std::ostringstream s;
-  s << "name: crossed-bed-press\n"
-    << "machine: " << press << "/plate-press.urdf\n"
-    << R"(motion:
-  - joint: top_plate_slide
-    profile: {type: table, file: press.csv}
-materials:
-  wheat:
-    wall_density: 1500
-    youngs_modulus: 5.0e9
-    shear_modulus: 4.0e8
-    joint_damping: 0.05
-    contact:
-)"
-    << "      steel: {params: " << press << "/wheat-steel.yaml}\n"
-    << "      wheat: {params: " << press << "/wheat-wheat.yaml}\n"
-    << R"(    friction: {steel: 0.27, wheat: 0.23}
-stems:
-  - material: wheat
-    count: 6
-    length: 0.04
-    outer_diameter: 0.0035
-    wall_thickness: 0.0005
-    segments: 8
-    placement: {type: line, start: [-0.02, -0.0125, 0.00175], direction: [1, 0, 0], spacing: 0.005, offset_direction: [0, 1, 0]}
-  - material: wheat
-    count: 6
-    length: 0.04
-    outer_diameter: 0.0035
-    wall_thickness: 0.0005
-    segments: 8
-    placement: {type: line, start: [-0.0125, -0.02, 0.00526], direction: [0, 1, 0], spacing: 0.005, offset_direction: [1, 0, 0]}
-simulation:
-)"
-    << "  duration: " << duration << "\n"
-    << R"(  time_step: auto
-  mass_scaling: 10000
-  gravity: [0, 0, -9.81]
-  seed: 1
-output:
-  every: 0.0005
-  vtk: true
-)"
-    << "  checkpoint_every: " << checkpoint_every << "\n";
-  return s.str();
-}
-
-constexpr const char* kPressTable = "time,position\n0,0.004\n0.02,0.0015\n0.03,0.0025\n0.05,0.0012\n";
 
 /// summary.json without what depends on the wall clock.
 nlohmann::json without_wall_time(nlohmann::json j) {
@@ -134,8 +83,8 @@ void expect_valid_pvd(const fs::path& pvd) {
 class Restart : public ::testing::Test {
  protected:
   fs::path scenario(double duration = 0.05, double checkpoint_every = 0.02) {
-    dir_.write("press.csv", kPressTable);
-    return dir_.write("bed.yaml", scenario_text(duration, checkpoint_every));
+    dir_.write("press.csv", kCrossedBedPressTable);
+    return dir_.write("bed.yaml", crossed_bed_yaml(duration, checkpoint_every));
   }
   stemsim::test::CliResult run(const fs::path& sc, const fs::path& out, int threads,
                                std::vector<std::string> extra = {}) {
