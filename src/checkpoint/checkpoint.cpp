@@ -7,6 +7,7 @@
 #include "core/content_hash.hpp"
 #include "core/input_error.hpp"
 #include "core/read_whole_file.hpp"
+#include "model/machine_model.hpp"
 
 namespace stemsim {
 
@@ -18,7 +19,8 @@ constexpr std::uint32_t kFormatVersion = 1;
 nlohmann::json header_json(const CheckpointHeader& h) {
   return {{"stemsim_version", h.version},   {"scenario", h.scenario_name},
           {"scenario_file", h.scenario_file}, {"scenario_hash", h.scenario_hash},
-          {"stems_hash", h.stems_hash},     {"segments", h.segments},
+          {"stems_hash", h.stems_hash},     {"machine_hash", h.machine_hash},
+          {"segments", h.segments},
           {"stems", h.stems},               {"joints", h.joints},
           {"stations_per_segment", h.stations_per_segment},
           {"machine_joints", h.machine_joints},
@@ -32,6 +34,7 @@ CheckpointHeader header_from_json(const nlohmann::json& j) {
   h.scenario_file = j.at("scenario_file").get<std::string>();
   h.scenario_hash = j.at("scenario_hash").get<std::string>();
   h.stems_hash = j.at("stems_hash").get<std::string>();
+  h.machine_hash = j.at("machine_hash").get<std::string>();
   h.segments = j.at("segments").get<std::int64_t>();
   h.stems = j.at("stems").get<std::int64_t>();
   h.joints = j.at("joints").get<std::int64_t>();
@@ -246,6 +249,20 @@ std::string stems_fingerprint(const Model& m) {
   return ContentHash().add(w.bytes()).hex();
 }
 
+std::string machine_fingerprint(const Model& m) {
+  if (!m.machine) return "none";
+  BinaryWriter w;
+  for (const auto& mesh : m.machine->link_mesh) {
+    w.tag(mesh ? "MESH" : "NONE");
+    if (!mesh) continue;
+    w.put(mesh->vertices());
+    w.put<std::uint64_t>(mesh->triangles().size());
+    for (const auto& t : mesh->triangles())
+      for (const int v : t) w.put(v);
+  }
+  return ContentHash().add(w.bytes()).hex();
+}
+
 CheckpointHeader make_checkpoint_header(const Scenario& sc, const Model& m, const State& s) {
   CheckpointHeader h;
   h.version = STEMSIM_VERSION;
@@ -253,6 +270,7 @@ CheckpointHeader make_checkpoint_header(const Scenario& sc, const Model& m, cons
   h.scenario_file = sc.file;
   h.scenario_hash = sc.content_hash;
   h.stems_hash = stems_fingerprint(m);
+  h.machine_hash = machine_fingerprint(m);
   h.segments = static_cast<std::int64_t>(m.segments.size());
   h.stems = static_cast<std::int64_t>(m.stems.size());
   h.joints = static_cast<std::int64_t>(m.joints.size());

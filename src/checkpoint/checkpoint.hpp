@@ -27,6 +27,7 @@ struct CheckpointHeader {
   std::string scenario_file;
   std::string scenario_hash;  // Scenario::content_hash
   std::string stems_hash;     // stems_fingerprint(model): the stems' make-up, for --from
+  std::string machine_hash;   // machine_fingerprint(model): the link meshes as loaded
   std::int64_t segments = 0, stems = 0, joints = 0, stations_per_segment = 0;
   std::int64_t machine_joints = 0;  // entries of State::machine_position
   double time = 0.0;                // s
@@ -66,6 +67,10 @@ struct Checkpoint {
 /// per stem its material and group, and the stations per segment (not masses: a bed settled at
 /// one mass scaling may be pressed at another).
 std::string stems_fingerprint(const Model& model);
+
+/// Hash of the machine's link meshes as loaded (link frame vertices and triangles, scale
+/// applied): the mesh files the URDF names, which the scenario's content hash does not read.
+std::string machine_fingerprint(const Model& model);
 
 /// The header for a checkpoint of `sc` at `state`.
 CheckpointHeader make_checkpoint_header(const Scenario& sc, const Model& model, const State& state);

@@ -37,6 +37,10 @@ std::string resume_refusal(const CheckpointHeader& saved, const CheckpointHeader
                        "motion table changed (use --from to start another scenario from its stems)",
                        saved.scenario_name, saved.scenario_file, saved.scenario_hash,
                        now.scenario_name, now.scenario_file, now.scenario_hash);
+  if (saved.machine_hash != now.machine_hash)
+    return fmt::format("its machine's meshes (fingerprint {}) differ from this scenario's ({}): a "
+                       "mesh file the URDF names changed",
+                       saved.machine_hash, now.machine_hash);
   return "";
 }
 

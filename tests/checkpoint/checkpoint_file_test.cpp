@@ -164,6 +164,10 @@ TEST(CheckpointRefusal, NamesTheVersionTheScenarioOrTheModelThatDiffers) {
   now.segments = 3;
   EXPECT_NE(resume_refusal(saved, now).find("2 segments, this one 3"), std::string::npos);
   now.segments = saved.segments;
+  now.scenario_hash = saved.scenario_hash;
+  now.machine_hash = "cccc";
+  EXPECT_NE(resume_refusal(saved, now).find("mesh file"), std::string::npos);
+  EXPECT_EQ(from_refusal(saved, now), "");  // --from: another machine is the point
   now.stems_hash = "bbbb";
   EXPECT_NE(from_refusal(saved, now).find("stems"), std::string::npos);
 }
