@@ -190,6 +190,19 @@ TEST_F(Restart, CheckpointOfAChangedScenarioOrModelIsRefusedWithExit2) {
   const auto other_stems = run(sc, dir_ / "other", 1, {"--from", ckpt, "--set", "stems.1.length=0.03"});
   EXPECT_EQ(other_stems.exit_code, 2);
   EXPECT_NE(other_stems.err.find("stems"), std::string::npos) << other_stems.err;
+  // A checkpoint of another stemsim version.
+  stemsim::Checkpoint old = stemsim::read_checkpoint(ckpt);
+  old.header.version = "0.0.9";
+  stemsim::write_checkpoint(dir_ / "old.ckpt", old);
+  const auto other_version = run(sc, dir_ / "old", 1, {"--resume", (dir_ / "old.ckpt").string()});
+  EXPECT_EQ(other_version.exit_code, 2);
+  EXPECT_NE(other_version.err.find("written by stemsim 0.0.9"), std::string::npos) << other_version.err;
+  // A cut file.
+  const std::string bytes = read_text(ckpt);
+  stemsim::test::write_text(dir_ / "cut.ckpt", bytes.substr(0, bytes.size() / 2));
+  const auto cut = run(sc, dir_ / "cut", 1, {"--resume", (dir_ / "cut.ckpt").string()});
+  EXPECT_EQ(cut.exit_code, 2);
+  EXPECT_NE(cut.err.find("truncated"), std::string::npos) << cut.err;
   // Only output.checkpoint_every may change: it changes no result.
   const auto every = run(sc, dir_ / "every", 1,
                          {"--resume", ckpt, "--set", "output.checkpoint_every=0.005"});
