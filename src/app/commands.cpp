@@ -41,7 +41,10 @@ int check_command(const CheckCommand& cmd) {
   fmt::print("  time step: {:.4g} s (stable limit {:.4g} s{}), duration {:.4g} s, {} steps\n",
              m.time_step, m.time_step_limit, sc.simulation.auto_time_step ? ", auto" : "",
              m.duration, static_cast<long long>(std::ceil(m.duration / m.time_step)));
-  fmt::print("  output every {:.4g} s, vtk {}\n", m.output_every, sc.output.vtk ? "on" : "off");
+  fmt::print("  output every {:.4g} s, vtk {}", m.output_every, sc.output.vtk ? "on" : "off");
+  if (sc.output.checkpoint_every > 0.0)
+    fmt::print(", checkpoint every {:.4g} s", sc.output.checkpoint_every);
+  fmt::print("\n");
   for (const ExpectSpec& x : sc.expect) {
     switch (x.kind) {
       case ExpectSpec::Kind::Value:
