@@ -219,6 +219,9 @@ double RunDriver::wall_seconds() const {
 nlohmann::json RunDriver::summary_document(double wall) const {
   Summary summary = make_summary(sc_, *sim_, *log_, wall, threads_);
   summary.extra["thread_choice"] = thread_choice_.reason;
+  // The plastic work of energy.dissipated.plastic comes from the laws' curves; this one from
+  // the contact forces (their difference: the discretisation of the history).
+  summary.extra["plastic_work_from_forces"] = sim_->plastic_work_from_forces();
   const std::vector<std::string> warnings = energy_release_warnings(sim_->model(), sim_->state());
   if (!warnings.empty()) summary.extra["warnings"] = warnings;
   nlohmann::json doc = summary_to_json(summary);

@@ -110,6 +110,7 @@ void put_contacts(BinaryWriter& w, const ContactHistory& c) {
   w.put(c.absorbed_elastic_work);
   w.put(c.stored_elastic_energy);
   w.put(c.initial_elastic_energy);
+  w.put(c.plastic_work);
 }
 
 void get_contacts(BinaryReader& r, ContactHistory& c) {
@@ -123,6 +124,7 @@ void get_contacts(BinaryReader& r, ContactHistory& c) {
   r.get(c.absorbed_elastic_work);
   r.get(c.stored_elastic_energy);
   r.get(c.initial_elastic_energy);
+  r.get(c.plastic_work);
 }
 
 void put_frames(BinaryWriter& w, const std::vector<std::pair<double, std::string>>& frames) {
