@@ -29,6 +29,9 @@ class PlasticWorkLedger {
   void add_step(const Model& model, const ContactMatrix& matrix, const State& state,
                 const std::vector<const std::vector<HistoryCandidate>*>& candidates);
   double total() const { return total_; }  // J
+  /// Continues from a total saved in a checkpoint (the per-step scratch holds nothing between
+  /// steps).
+  void restore_total(double total) { total_ = total; }
 
  private:
   struct Term {
