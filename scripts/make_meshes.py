@@ -7,6 +7,12 @@ meshes/plate.stl     100 x 100 x 5 mm box, x, y in [-50, 50], z in [-5, 0] (top 
                      vertices (exercises vertex welding and adjacency).
 meshes/cylinder.stl  radius 5 mm, length 100 mm, along z, centred; 48 facets; rim vertex k at
                      angle 2 pi k / 48 from +x (so it reaches exactly +-5 mm in x and y).
+meshes/bulk-box.stl  open-top container (machines/bulk-box): inside 220 x 220 mm, x, y in
+                     [-110, 110], floor top at z = 0, inner walls up to z = 300; walls and floor
+                     10 mm thick. One closed (concave) solid: outer box minus the cavity, the rim
+                     at z = 300 closing it. Each face is a 4 x 4 grid (the floor 8 x 8).
+meshes/bulk-plate.stl  pressing plate 218 x 218 x 10 mm, x, y in [-109, 109], z in [0, 10]
+                     (bottom face, the pressing face, at z = 0), faces 8 x 8 / 8 x 1 grids.
 Run from anywhere: /usr/bin/python3 scripts/make_meshes.py
 """
 import math
@@ -71,9 +77,57 @@ def cylinder(radius=5.0, length=100.0, sides=48):
     return tris
 
 
+def open_box(inner=220.0, height=300.0, wall=10.0, n=4):
+    """Closed solid of a container open at the top (outward normals, counter-clockwise).
+    Conforming grids: every face is n x n, the rim joins the outer and inner outlines (4 n
+    points each, corners on corners), so every edge is shared by exactly two triangles."""
+    a, b = inner / 2, inner / 2 + wall
+    ex, ey, ez = np.array([1.0, 0, 0]), np.array([0, 1.0, 0]), np.array([0, 0, 1.0])
+    z0, z1 = -wall, height
+    h = (z1 - z0) * ez
+    tris = []
+    tris += grid_face(np.array([-b, -b, z0]), 2 * b * ey, 2 * b * ex, n, n)   # outer bottom, -z
+    tris += grid_face(np.array([-b, -b, z0]), 2 * b * ex, h, n, n)            # outer -y
+    tris += grid_face(np.array([-b, b, z0]), h, 2 * b * ex, n, n)             # outer +y
+    tris += grid_face(np.array([-b, -b, z0]), h, 2 * b * ey, n, n)            # outer -x
+    tris += grid_face(np.array([b, -b, z0]), 2 * b * ey, h, n, n)             # outer +x
+    iz = height * ez
+    tris += grid_face(np.array([-a, -a, 0]), iz, 2 * a * ex, n, n)   # inner -y wall, normal +y
+    tris += grid_face(np.array([-a, a, 0]), 2 * a * ex, iz, n, n)    # inner +y wall, normal -y
+    tris += grid_face(np.array([-a, -a, 0]), 2 * a * ey, iz, n, n)   # inner -x wall, normal +x
+    tris += grid_face(np.array([a, -a, 0]), iz, 2 * a * ey, n, n)    # inner +x wall, normal -x
+    tris += grid_face(np.array([-a, -a, 0]), 2 * a * ex, 2 * a * ey, n, n)  # floor, +z
+
+    def outline(r):
+        """4 n points counter-clockwise (seen from +z) around the square of half-width r."""
+        pts = []
+        corners = [(-r, -r), (r, -r), (r, r), (-r, r)]
+        for k in range(4):
+            (x0, y0), (x1, y1) = corners[k], corners[(k + 1) % 4]
+            for i in range(n):
+                t = i / n
+                pts.append(np.array([x0 + t * (x1 - x0), y0 + t * (y1 - y0), z1]))
+        return pts
+    outer, inner_pts = outline(b), outline(a)
+    for k in range(4 * n):
+        o0, o1 = outer[k], outer[(k + 1) % (4 * n)]
+        i0, i1 = inner_pts[k], inner_pts[(k + 1) % (4 * n)]
+        tris += [(o0, o1, i1), (o0, i1, i0)]   # rim, +z
+    return tris
+
+
+def pressing_plate(size=218.0, thickness=10.0, n=8):
+    """Plate with its bottom (pressing) face at z = 0, body above it."""
+    return [tuple(p + np.array([0, 0, thickness]) for p in tri)
+            for tri in plate(size, size, thickness, n)]
+
+
 if __name__ == "__main__":
     out = ROOT / "meshes"
     out.mkdir(exist_ok=True)
     write_binary_stl(out / "plate.stl", plate())
     write_binary_stl(out / "cylinder.stl", cylinder())
-    print("wrote", out / "plate.stl", "and", out / "cylinder.stl")
+    write_binary_stl(out / "bulk-box.stl", open_box())
+    write_binary_stl(out / "bulk-plate.stl", pressing_plate())
+    print("wrote", out / "plate.stl", out / "cylinder.stl", out / "bulk-box.stl", "and",
+          out / "bulk-plate.stl")

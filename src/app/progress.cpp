@@ -12,15 +12,20 @@ ProgressLine::ProgressLine(bool enabled, double duration)
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
-void ProgressLine::update(double time, std::int64_t steps) {
+void ProgressLine::update(double time, std::int64_t steps, const std::string& phase, double end) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
   if (now - last_ < std::chrono::milliseconds(250)) return;
   last_ = now;
   const double wall = std::chrono::duration<double>(now - start_).count();
   const double rate = wall > 0 ? steps / wall : 0.0;
+  if (end > 0.0) duration_ = end;
+  // ETA at the mean rate of simulated time so far; with an energy criterion pending it is the
+  // longest the run can take (the phase counts at its max_time).
   const double eta = time > 0 ? wall * (duration_ - time) / time : 0.0;
-  std::printf("\r  t = %.4g / %.4g s   %.3g steps/s   ETA %.0f s   ", time, duration_, rate, eta);
+  const std::string label = phase.empty() ? std::string() : "[" + phase + "] ";
+  std::printf("\r  %st = %.4g / %.4g s   %.3g steps/s   ETA %.0f s%s   ", label.c_str(), time,
+              duration_, rate, eta, phase.empty() ? "" : " (at most)");
   std::fflush(stdout);
 }
 

@@ -2,6 +2,7 @@
 // Progress line on a terminal: simulated time, steps/s, ETA (interface.md).
 #include <chrono>
 #include <cstdint>
+#include <string>
 
 namespace stemsim {
 
@@ -9,7 +10,9 @@ class ProgressLine {
  public:
   /// Shown only when `enabled` and stdout is a terminal.
   ProgressLine(bool enabled, double duration);
-  void update(double time, std::int64_t steps);
+  /// `phase`: shown before the time when not empty ("settle 1/3"); `end` (s, > 0): the
+  /// latest end of the run now known (phases that end on a criterion count at their max_time).
+  void update(double time, std::int64_t steps, const std::string& phase = {}, double end = 0.0);
   void finish();
 
  private:

@@ -9,6 +9,7 @@
 #include "app/energy_release_check.hpp"
 #include "app/expectation_check.hpp"
 #include "app/output_records.hpp"
+#include "app/phased_run.hpp"
 #include "app/progress.hpp"
 #include "output/sensors_csv.hpp"
 #include "output/stems_csv.hpp"
@@ -157,17 +158,24 @@ RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
   const int threads = omp_get_max_threads();
   BuiltScenario built = build_scenario(sc);  // throws InputError before anything is written
   check_probes(sc, *built.model);
-  fs::create_directories(options.out_dir);
+  built.state.motions_running = PhasedRun::first_phase_runs(sc);
+  built.state.phase_damping = PhasedRun::first_phase_damping(sc);
   Simulation sim(built.model, std::move(built.state));
   const Model& m = sim.model();
+  PhasedRun phased(sc, sim);  // throws InputError for a bad bulk block
+  fs::create_directories(options.out_dir);
   const std::vector<Vec3> probes_start = probe_positions(sc, sim);
 
-  SensorLog log(moving_link_names(m));
+  SensorLog log(moving_link_names(m), phased.extra_columns());
   std::optional<VtkSeries> vtk;
   if (sc.output.vtk) vtk.emplace(options.out_dir);
   auto record = [&] {
     sim.timer().time(Stage::Output, [&] {
-      if (!log.link_names().empty()) log.add(sensor_sample(sim));
+      if (!log.link_names().empty()) {
+        SensorSample sample = sensor_sample(sim);
+        sample.extra = phased.record(sim);
+        log.add(sample);
+      }
       if (vtk) vtk->write_frame(sim.state().time, segment_records(sim), surface_records(sim));
     });
   };
@@ -178,20 +186,25 @@ RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
                STEMSIM_VERSION, sc.name, m.stems.size(), m.segments.size(), m.time_step,
                m.time_step_limit, threads);
   }
-  ProgressLine progress(!options.quiet, m.duration);
+  ProgressLine progress(!options.quiet, phased.latest_end());
   const auto start = std::chrono::steady_clock::now();
   record();
   double next_record = m.output_every;
   int exit_code = 0;
   std::string failure;
   try {
-    while (sim.state().time < m.duration - 0.5 * m.time_step) {
+    for (bool more = !sc.phases.empty() || m.duration > 0.5 * m.time_step; more;) {
       sim.step();
+      const std::size_t phase = phased.phase_index();
+      more = phased.after_step(sim);
       if (sim.state().time >= next_record - 0.5 * m.time_step) {
         record();
         next_record += m.output_every;
+      } else if (!sc.phases.empty() && (phase != phased.phase_index() || !more)) {
+        record();  // every phase's end is in the records
       }
-      progress.update(sim.state().time, sim.state().step);
+      progress.update(sim.state().time, sim.state().step, phased.progress_label(),
+                      phased.latest_end());
     }
   } catch (const SimulationUnstable& e) {
     exit_code = 3;
@@ -203,16 +216,21 @@ RunOutcome run_scenario(const Scenario& sc, const RunOptions& options) {
 
   Summary summary = make_summary(sc, sim, log, wall, threads);
   if (exit_code == 3) summary.extra["unstable"] = failure;
-  const std::vector<std::string> warnings = energy_release_warnings(m, sim.state());
+  std::vector<std::string> warnings = energy_release_warnings(m, sim.state());
+  for (const std::string& w : phased.warnings(m.mass_scaling)) warnings.push_back(w);
   if (!warnings.empty()) summary.extra["warnings"] = warnings;
   const nlohmann::json probes = probes_json(sc, probes_start, probe_positions(sc, sim));
   nlohmann::json doc = summary_to_json(summary);
   if (!probes.empty()) doc["probes"] = probes;
+  phased.summarize(doc);
 
   if (exit_code != 3) write_stems_csv(options.out_dir / "stems.csv", segment_records(sim));
   if (!log.link_names().empty()) {
     log.write(options.out_dir / "sensors.csv");
-    if (sc.output.plots) write_force_plots(options.out_dir, sim, log);
+    if (sc.output.plots) {
+      write_force_plots(options.out_dir, sim, log);
+      phased.write_plots(options.out_dir);
+    }
   }
   // Expectations are evaluated on the summary document and the sensors.csv just written; a
   // metric or column that does not exist is bad input (exit 2) once summary.json is written.

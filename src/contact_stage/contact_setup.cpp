@@ -28,7 +28,7 @@ void check_within_limits(const Scenario& sc, const MachineJoint& joint, const Mo
   const double multiplier = source ? joint.mimic_multiplier : 1.0;
   const double offset = source ? joint.mimic_offset : 0.0;
   if (!(joint.upper > joint.lower)) return;
-  MotionProfile::Range r = motion.position_range(sc.simulation.duration);
+  MotionProfile::Range r = motion.position_range(sc.simulation.motion_end());
   r.lowest = multiplier * r.lowest + offset;
   r.highest = multiplier * r.highest + offset;
   if (multiplier < 0.0) {

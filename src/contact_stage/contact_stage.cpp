@@ -123,7 +123,10 @@ DemContactStage::DemContactStage(const Model& model) {
 
 void DemContactStage::update_machine(State& state) {
   if (!machine_) return;
-  machine_->joint_state(state.time, state.machine_position, state.machine_velocity);
+  // Motions follow their own clock (phases may hold them: State::motion_time).
+  machine_->joint_state(state.motion_time, state.machine_position, state.machine_velocity);
+  if (!state.motions_running)
+    std::fill(state.machine_velocity.begin(), state.machine_velocity.end(), 0.0);
   link_poses_ = machine_->description.link_poses(state.machine_position);
   machine_->description.link_velocities(state.machine_position, state.machine_velocity,
                                         link_velocity_, link_spin_);

@@ -47,6 +47,11 @@ struct State {
   // Machine joints (indexed like the machine's driven joints).
   std::vector<double> machine_position;  // m or rad
   std::vector<double> machine_velocity;  // m/s or rad/s
+  // Clock of the machine motions (s): advances with `time` while motions run; a phase that
+  // holds them (settle, relaxation) stops it and the machine stands still (velocity 0).
+  double motion_time = 0.0;
+  bool motions_running = true;
+  double phase_damping = 0.0;  // 1/s, global damping the current phase adds (e.g. a settle)
 
   EnergyLedger energy;
 };

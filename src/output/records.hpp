@@ -34,6 +34,7 @@ struct SensorSample {
   std::vector<double> position;  // per link: m (prismatic) or rad (revolute), along its joint
   std::vector<Vec3> force;       // per link: N, world frame, exerted by the stems
   std::vector<Vec3> torque;      // per link: N m, world frame, about the link origin
+  std::vector<double> extra;     // values of the log's extra columns (bulk.density, ...)
 };
 
 }  // namespace stemsim

@@ -11,7 +11,8 @@
 
 namespace stemsim {
 
-SensorLog::SensorLog(std::vector<std::string> link_names) : link_names_(std::move(link_names)) {}
+SensorLog::SensorLog(std::vector<std::string> link_names, std::vector<std::string> extra_columns)
+    : link_names_(std::move(link_names)), extra_columns_(std::move(extra_columns)) {}
 
 void SensorLog::add(const SensorSample& sample) {
   const std::size_t n = link_names_.size();
@@ -19,6 +20,10 @@ void SensorLog::add(const SensorSample& sample) {
     throw std::invalid_argument(
         fmt::format("SensorLog::add: expected {} links, got {} positions, {} forces, {} torques", n,
                     sample.position.size(), sample.force.size(), sample.torque.size()));
+  }
+  if (sample.extra.size() != extra_columns_.size()) {
+    throw std::invalid_argument(fmt::format("SensorLog::add: expected {} extra values, got {}",
+                                            extra_columns_.size(), sample.extra.size()));
   }
   samples_.push_back(sample);
 }
@@ -30,6 +35,7 @@ std::string SensorLog::format() const {
       out += fmt::format(",{}.{}", link, column);
     }
   }
+  for (const std::string& column : extra_columns_) out += ',' + column;
   out += '\n';
   for (const SensorSample& s : samples_) {
     out += exact_number(s.time);
@@ -38,6 +44,7 @@ std::string SensorLog::format() const {
       for (int k = 0; k < 3; ++k) out += ',' + exact_number(s.force[i][k]);
       for (int k = 0; k < 3; ++k) out += ',' + exact_number(s.torque[i][k]);
     }
+    for (const double v : s.extra) out += ',' + exact_number(v);
     out += '\n';
   }
   return out;

@@ -11,15 +11,18 @@ namespace stemsim {
 
 class SensorLog {
  public:
-  explicit SensorLog(std::vector<std::string> link_names);
+  /// `extra_columns` follow the link columns (e.g. bulk.density, bulk.pressure,
+  /// kinetic_to_elastic, phase), one value each per sample.
+  explicit SensorLog(std::vector<std::string> link_names,
+                     std::vector<std::string> extra_columns = {});
 
   /// Appends a sample. Throws std::invalid_argument unless position, force and torque each
-  /// hold exactly one entry per link.
+  /// hold exactly one entry per link and `extra` one per extra column.
   void add(const SensorSample& sample);
 
   /// Header `time,<link>.position,<link>.fx,<link>.fy,<link>.fz,<link>.tx,<link>.ty,<link>.tz`
-  /// (the seven columns repeated per link, in construction order), then one row per sample
-  /// with 17 significant digits.
+  /// (the seven columns repeated per link, in construction order), then the extra columns,
+  /// then one row per sample with 17 significant digits.
   std::string format() const;
 
   /// Writes format() to `path` atomically; throws naming the path on failure.
@@ -31,10 +34,12 @@ class SensorLog {
   double peak_axial_force(std::size_t link_index, const Vec3& axis_world) const;
 
   const std::vector<std::string>& link_names() const { return link_names_; }
+  const std::vector<std::string>& extra_columns() const { return extra_columns_; }
   const std::vector<SensorSample>& samples() const { return samples_; }
 
  private:
   std::vector<std::string> link_names_;
+  std::vector<std::string> extra_columns_;
   std::vector<SensorSample> samples_;
 };
 

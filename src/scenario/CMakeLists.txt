@@ -7,6 +7,7 @@ add_library(stemsim_scenario STATIC
   read_distribution.cpp
   read_material.cpp
   read_motion.cpp
+  read_phases.cpp
   read_run.cpp
   read_stems.cpp
   scenario_reader.cpp

@@ -12,12 +12,14 @@ namespace {
 constexpr double kNoTolerance = std::numeric_limits<double>::infinity();
 }  // namespace
 
-SimulationSpec read_simulation(const YamlValue& value) {
+SimulationSpec read_simulation(const YamlValue& value, double phases_total) {
   const YamlMap m = value.map();
   m.keys({"duration", "time_step", "safety_factor", "mass_scaling", "gravity", "global_damping",
-          "seed", "history_stations"});
+          "seed", "history_stations", "max_kinetic_to_elastic"});
   SimulationSpec s;
-  s.duration = m.number("duration", Range::positive());
+  // With phases, a given duration caps the run; left out, the run lasts as long as they do.
+  s.duration_given = phases_total <= 0.0 || m.has("duration");
+  s.duration = s.duration_given ? m.number("duration", Range::positive()) : phases_total;
   if (const auto dt = m.optional("time_step"); dt && !dt->is_word("auto")) {
     if (!dt->is_scalar()) dt->fail("auto or a number > 0");
     s.auto_time_step = false;
@@ -29,6 +31,7 @@ SimulationSpec read_simulation(const YamlValue& value) {
   s.global_damping = m.number_or("global_damping", Range::non_negative(), 0.0);
   if (const auto seed = m.optional("seed")) s.seed = seed->unsigned_integer();
   if (const auto h = m.optional("history_stations")) s.history_stations = h->integer(1, SimulationSpec::kMaxHistoryStations);
+  s.max_kinetic_to_elastic = m.number_or("max_kinetic_to_elastic", Range::positive(), 0.0);
   return s;
 }
 

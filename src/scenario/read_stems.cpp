@@ -45,8 +45,12 @@ PlacementSpec read_placement(const std::optional<YamlValue>& value, const Source
     const YamlMap region = m.required("region").map();
     region.keys({"box"});
     p.region = read_box(region.required("box"));
-    if (const auto v = m.optional("orientation"))
-      p.random_orientation = v->choice({"random", "aligned"}) == "random";
+    if (const auto v = m.optional("orientation")) {
+      const std::string o = v->choice({"random", "aligned", "planar"});
+      p.random_orientation = o == "random";
+      p.planar_orientation = o == "planar";
+      if (p.planar_orientation) p.direction = Vec3::UnitZ();  // the plane's normal by default
+    }
     if (const auto v = m.optional("direction")) p.direction = v->direction();
   }
   return p;

@@ -139,9 +139,12 @@ struct PlacementSpec {
   Vec3 direction = Vec3::UnitX();
   double spacing = 0.0;
   Vec3 offset_direction = Vec3::UnitY();
-  // Fill: stems placed without overlap in the box, random or aligned with `direction`.
+  // Fill: stems placed without overlap in the box, random, aligned with `direction` or planar
+  // (random in the plane whose normal is `direction`).
   Box region;
   bool random_orientation = true;
+  bool planar_orientation = false;  // random directions perpendicular to `direction` (lying
+                                    // flat in a plane: a pour's layers)
   SourceRef source;
 };
 
@@ -211,6 +214,39 @@ struct SimulationSpec {
   static constexpr int kMaxHistoryStations = 48;
   int history_stations = 0;     // plastic history nodes per segment; 0 = automatic
                                 // (spacing at most a quarter of the radius, >= 4)
+  bool duration_given = true;   // false: left out with `phases` (duration = their total)
+  double motion_duration = 0.0; // s, the longest the machine motions can run (phases that
+                                // hold them do not count); 0 = duration
+  double motion_end() const { return motion_duration > 0.0 ? motion_duration : duration; }
+  // Quasi-static bound: kinetic / elastic energy while a machine moves (0 = not checked; a
+  // `bulk:` block checks 0.1 unless given). Exceeding it warns in the log and summary.json.
+  double max_kinetic_to_elastic = 0.0;
+};
+
+/// One entry of `phases:` (README "Phases"). A phase ends after `duration` (s), or, with
+/// `until`, when kinetic energy < until_kinetic_to_elastic x elastic energy (after at least
+/// min_time) or at max_time (a warning). Machine motions run (their clock counts only the
+/// time of running phases) or hold where they are.
+struct PhaseSpec {
+  std::string name;
+  double duration = 0.0;                  // s (phases without `until`)
+  bool has_until = false;
+  double until_kinetic_to_elastic = 0.0;  // energy criterion of an `until` phase
+  double max_time = 0.0;                  // s, limit of an `until` phase
+  double min_time = 0.0;                  // s, the criterion is not checked before
+  bool motions_run = true;                // `motions: run|hold`; default hold with `until`
+  double global_damping = 0.0;            // 1/s, added to simulation.global_damping
+  SourceRef source;
+};
+
+/// `bulk:` (interface.md "Bulk, baler and restart"): where bulk density and pressure are
+/// measured. Density = mass of the stems ahead of the link / (area (height_at_zero - travel)),
+/// pressure = force of the stems on the link along its joint axis / area.
+struct BulkSpec {
+  std::string link;             // the pressing link (plate, plunger)
+  double area = 0.0;            // m^2, chamber cross-section under the link
+  double height_at_zero = 0.0;  // m, chamber length ahead of the link at joint position 0
+  SourceRef source;
 };
 
 /// A point on a stem whose position and displacement the summary reports
@@ -259,6 +295,8 @@ struct Scenario {
   SimulationSpec simulation;
   OutputSpec output;
   std::vector<ExpectSpec> expect;
+  std::vector<PhaseSpec> phases;  // empty: one phase of simulation.duration, motions run
+  std::optional<BulkSpec> bulk;
   /// Line of every key read (dotted path -> 1-based line), for messages raised after parsing.
   std::map<std::string, int> key_lines;
   int line_of(const std::string& key) const {

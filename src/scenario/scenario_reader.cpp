@@ -59,7 +59,7 @@ Scenario read_scenario(const std::filesystem::path& file,
   const YamlValue root(doc.root, doc.file, "", &applied);
   const YamlMap top = root.map();
   top.keys({"name", "machine", "packages", "link_materials", "motion", "materials", "stems",
-            "simulation", "output", "expect"});
+            "simulation", "output", "expect", "phases", "bulk"});
 
   Scenario s;
   s.file = std::filesystem::absolute(file).lexically_normal().string();
@@ -101,7 +101,21 @@ Scenario read_scenario(const std::filesystem::path& file,
   for (const auto& [name, value] : material_entries)
     s.materials.emplace(name, read_material(name, value, ctx));
 
-  s.simulation = read_simulation(top.required("simulation"));
+  if (const auto v = top.optional("phases")) s.phases = read_phases(*v);
+  if (const auto v = top.optional("bulk")) {
+    if (s.machine_file.empty()) v->fail("no bulk: without a machine (it measures on a machine link)");
+    s.bulk = read_bulk(*v);
+  }
+  s.simulation = read_simulation(top.required("simulation"), phases_total_time(s.phases));
+  if (!s.phases.empty()) {
+    double running = 0.0;
+    for (const PhaseSpec& p : s.phases)
+      if (p.motions_run) running += p.has_until ? p.max_time : p.duration;
+    s.simulation.motion_duration = std::min(running, s.simulation.duration);
+    if (s.simulation.motion_duration <= 0.0) s.simulation.motion_duration = 1e-300;  // never run
+  }
+  // A bulk run checks that it stays quasi-static (README "Quasi-static control").
+  if (s.bulk && s.simulation.max_kinetic_to_elastic == 0.0) s.simulation.max_kinetic_to_elastic = 0.1;
   if (const auto v = top.optional("output")) s.output = read_output(*v);
   if (const auto v = top.optional("expect"))
     for (const auto& item : v->items()) s.expect.push_back(read_expect(item, doc.dir));

@@ -44,7 +44,14 @@ MotionSpec read_motion(const YamlValue& value, const std::filesystem::path& base
 /// Reads a CSV of time (s), position (m or rad) rows, optional header; times strictly increasing.
 void read_motion_table(const std::filesystem::path& csv, MotionProfileSpec& profile);
 
-SimulationSpec read_simulation(const YamlValue& value);
+/// `simulation`; `duration` may be left out when `phases_total` > 0 (s, the phases' longest run).
+SimulationSpec read_simulation(const YamlValue& value, double phases_total = 0.0);
+/// `phases`: a non-empty list, unique names, each with `duration` or `until`.
+std::vector<PhaseSpec> read_phases(const YamlValue& value);
+/// Sum of the phases' durations and max_times (s).
+double phases_total_time(const std::vector<PhaseSpec>& phases);
+/// `bulk`: {link, area, height_at_zero}.
+BulkSpec read_bulk(const YamlValue& value);
 OutputSpec read_output(const YamlValue& value);
 /// `expect.<i>`: a value, a [min, max] range or a golden curve (reference relative to base_dir).
 ExpectSpec read_expect(const YamlValue& value, const std::filesystem::path& base_dir);

@@ -5,7 +5,7 @@ namespace stemsim {
 
 BodyForcePower apply_body_forces(const Model& model, State& state) {
   const auto n = static_cast<long>(model.segments.size());
-  const double c = model.global_damping;
+  const double c = model.global_damping + state.phase_damping;
   // Power sums in index order (the same for any thread count).
   BodyForcePower power = sum_in_index_order<BodyForcePower>(n, [&](long i, BodyForcePower& sum) {
     const double m = model.segments.mass[i];

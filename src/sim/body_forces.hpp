@@ -16,7 +16,8 @@ struct BodyForcePower {
 };
 
 /// Adds m g, the point loads (with r x F) and the global drag -c m v, -c I omega
-/// (velocity-proportional, `global_damping` c in 1/s) to the segment forces.
+/// (velocity-proportional, c = `global_damping` + State::phase_damping in 1/s) to the segment
+/// forces.
 BodyForcePower apply_body_forces(const Model& model, State& state);
 
 }  // namespace stemsim

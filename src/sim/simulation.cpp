@@ -79,6 +79,7 @@ void Simulation::step() {
     drift(m, state_, dt);
   });
   state_.time += dt;
+  if (state_.motions_running) state_.motion_time += dt;
   ++state_.step;
   compute_forces(dt);
   timer_.time(Stage::Integrate, [&] {
@@ -104,6 +105,13 @@ void Simulation::step() {
                     "{:.4g} s",
                     state_.time, e.kinetic, supplied, model_->time_step, model_->time_step_limit));
   }
+}
+
+void Simulation::set_motions_running(bool running) {
+  if (running == state_.motions_running) return;
+  state_.motions_running = running;
+  // The machine's velocities change now (held: 0); the forces of the next half kick are
+  // those of the current positions, which a hold does not move.
 }
 
 void Simulation::check_finite() const {

@@ -23,6 +23,11 @@ class Simulation {
   /// kick-drift, machine, broadphase, narrowphase, joints, body forces, kick, history.
   void step();
 
+  /// Runs or holds the machine motions from the next step on (phases: State::motion_time).
+  void set_motions_running(bool running);
+  /// Global damping (1/s) added to the model's from the next step on (phases).
+  void set_phase_damping(double c) { state_.phase_damping = c; }
+
   const Model& model() const { return *model_; }
   const State& state() const { return state_; }
   const StageTimer& timer() const { return timer_; }

@@ -21,6 +21,14 @@ Vec3 random_unit_vector(std::mt19937_64& rng) {
   return {r * std::cos(a), r * std::sin(a), z};
 }
 
+/// Uniform direction perpendicular to the unit `normal`.
+Vec3 random_in_plane(const Vec3& normal, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> phi(0.0, 2.0 * std::numbers::pi);
+  const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
+  const double a = phi(rng);
+  return std::cos(a) * u + std::sin(a) * v;
+}
+
 /// Chord and bounding radius of a stem of natural curvature kappa: the arc's sagitta.
 PlacedStem bounding_capsule(const StemPose& pose, const StemProperties& p) {
   const double chord_angle = p.curvature * p.length;  // rad, total turn
@@ -85,8 +93,13 @@ StemPose place_stem(const PlacementSpec& placement, int index, const StemPropert
   constexpr int kMaxAttempts = 20000;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
-    pose.direction =
-        placement.random_orientation ? random_unit_vector(rng) : placement.direction.normalized();
+    if (placement.random_orientation) {
+      pose.direction = random_unit_vector(rng);
+    } else if (placement.planar_orientation) {
+      pose.direction = random_in_plane(placement.direction.normalized(), rng);
+    } else {
+      pose.direction = placement.direction.normalized();
+    }
     PlacedStem trial = bounding_capsule(pose, props);
     // Choose the stem centre so the whole capsule lies inside the box.
     const Vec3 half = 0.5 * props.length * pose.direction.cwiseAbs() +

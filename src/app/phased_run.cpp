@@ -1,0 +1,114 @@
+#include "app/phased_run.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace stemsim {
+
+bool PhasedRun::first_phase_runs(const Scenario& sc) {
+  return sc.phases.empty() || sc.phases.front().motions_run;
+}
+
+double PhasedRun::first_phase_damping(const Scenario& sc) {
+  return sc.phases.empty() ? 0.0 : sc.phases.front().global_damping;
+}
+
+PhasedRun::PhasedRun(const Scenario& sc, const Simulation& sim)
+    : has_phases_(!sc.phases.empty()),
+      phases_(sc.phases, sim.model().duration, sim.model().time_step),
+      watch_(sc.simulation.max_kinetic_to_elastic) {
+  for (const PhaseSpec& p : sc.phases) phase_names_.push_back(p.name);
+  if (sc.bulk) {
+    bulk_.emplace(*sc.bulk, sim.model(), sim.state(), sim.link_poses());
+    columns_ = {"bulk.density", "bulk.pressure", "bulk.travel"};
+  }
+  if (sc.bulk || has_phases_ || watch_.bound() > 0.0) columns_.push_back("kinetic_to_elastic");
+  if (has_phases_) columns_.push_back("phase");
+}
+
+std::vector<double> PhasedRun::record(const Simulation& sim) {
+  std::vector<double> out;
+  const State& s = sim.state();
+  if (bulk_) {
+    const BulkReading r =
+        bulk_->read(sim.model(), s, sim.link_poses(), sim.link_loads()[bulk_->moving_index()].force);
+    out.insert(out.end(), {r.density, r.pressure, r.travel});
+    series_.add(s.time, r.density, r.pressure, static_cast<int>(phases_.phase_index()),
+                s.motions_running);
+    bulk_stems_behind_ = r.stems_behind;
+    bulk_mass_total_ = r.mass_total;
+    bulk_mass_ahead_ = r.mass_ahead;
+  }
+  if (!columns_.empty() && (bulk_ || has_phases_ || watch_.bound() > 0.0))
+    out.push_back(kinetic_to_elastic(s.energy));
+  if (has_phases_) out.push_back(static_cast<double>(std::min(phases_.phase_index(), phases_.phase_count() - 1)));
+  return out;
+}
+
+bool PhasedRun::after_step(Simulation& sim) {
+  watch_.observe(sim.state());
+  const bool more = phases_.advance(sim.state());
+  if (more) {
+    sim.set_motions_running(phases_.motions_run());
+    sim.set_phase_damping(phases_.damping());
+  }
+  return more;
+}
+
+std::string PhasedRun::progress_label() const {
+  if (!has_phases_) return {};
+  return fmt::format("{} {}/{}", phases_.phase_name(),
+                     std::min(phases_.phase_index() + 1, phases_.phase_count()), phases_.phase_count());
+}
+
+std::vector<std::string> PhasedRun::warnings(double mass_scaling) const {
+  std::vector<std::string> out = phases_.warnings();
+  for (const std::string& w : watch_.warnings(mass_scaling)) out.push_back(w);
+  if (bulk_ && bulk_stems_behind_ > 0) {
+    out.push_back(fmt::format("{} stem(s) ended up behind the pressing link (outside the "
+                              "chamber): they are not in bulk.density",
+                              bulk_stems_behind_));
+  }
+  return out;
+}
+
+void PhasedRun::summarize(nlohmann::json& doc) const {
+  if (has_phases_) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const PhaseRecord& r : phases_.records()) {
+      list.push_back({{"name", r.name},
+                      {"start", r.start},
+                      {"end", r.end},
+                      {"ended_by", r.ended_by},
+                      {"motions", r.motions_run ? "run" : "hold"},
+                      {"kinetic_to_elastic", std::isfinite(r.kinetic_to_elastic)
+                                                 ? nlohmann::json(r.kinetic_to_elastic)
+                                                 : nlohmann::json(nullptr)}});
+    }
+    doc["phases"] = list;
+  }
+  if (watch_.bound() > 0.0) {
+    doc["quasi_static"] = {{"bound", watch_.bound()},
+                           {"largest_ratio", std::isfinite(watch_.largest_ratio())
+                                                 ? nlohmann::json(watch_.largest_ratio())
+                                                 : nlohmann::json(nullptr)},
+                           {"time_of_largest", watch_.time_of_largest()},
+                           {"moving_steps", watch_.moving_steps()},
+                           {"exceeded_steps", watch_.exceeded_steps()},
+                           {"passed", watch_.exceeded_steps() == 0}};
+  }
+  if (bulk_) {
+    const nlohmann::json bulk = bulk_summary(series_, phase_names_);
+    for (const auto& [key, value] : bulk.items()) doc[key] = value;
+    doc["bulk"]["mass_total"] = bulk_mass_total_;
+    doc["bulk"]["mass_in_chamber"] = bulk_mass_ahead_;
+    doc["bulk"]["stems_outside"] = bulk_stems_behind_;
+  }
+}
+
+void PhasedRun::write_plots(const std::filesystem::path& out_dir) const {
+  if (bulk_) write_bulk_plots(out_dir, series_, phase_names_);
+}
+
+}  // namespace stemsim
