@@ -19,19 +19,20 @@ stems:
     length: 0.2
     outer_diameter: 0.0035
     wall_thickness: 0.0005
-    segments: 8
+    segments: 5
     placement:
       type: fill
-      region: {box: [[-0.11, -0.11, 0.0], [0.11, 0.11, 0.14]]}
+      region: {box: [[-0.105, -0.105, 0.003], [0.105, 0.105, 0.07]]}
       orientation: planar
+    initial_velocity: [0, 0, -0.3]
 phases:
-  - {name: settle, until: {kinetic_to_elastic: 1.0e-2, max_time: 0.5}}
+  - {name: settle, until: {kinetic_to_elastic: 1.0e-2, max_time: 0.15}}
   - {name: compress, duration: 0.8}
   - {name: hold, duration: 0.2, motions: hold}
 bulk: {link: plate, area: 0.0484, height_at_zero: 0.15}
 simulation:
   time_step: auto
-  mass_scaling: 1.0e4
+  mass_scaling: 1000
   gravity: [0, 0, -9.81]
   seed: 1
 output:

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/run_scenario.hpp"
+#include "bulk/bulk_meter.hpp"
 #include "core/input_error.hpp"
 #include "scenario/scenario_reader.hpp"
 #include "model/machine_model.hpp"
@@ -39,6 +40,21 @@ int check_command(const CheckCommand& cmd) {
   fmt::print("  time step: {:.4g} s (stable limit {:.4g} s{}), duration {:.4g} s, {} steps\n",
              m.time_step, m.time_step_limit, sc.simulation.auto_time_step ? ", auto" : "",
              m.duration, static_cast<long long>(std::ceil(m.duration / m.time_step)));
+  for (const PhaseSpec& p : sc.phases) {
+    if (p.has_until)
+      fmt::print("  phase '{}': until kinetic/elastic < {:.3g} (at most {:.4g} s), motions {}\n",
+                 p.name, p.until_kinetic_to_elastic, p.max_time, p.motions_run ? "run" : "hold");
+    else
+      fmt::print("  phase '{}': {:.4g} s, motions {}\n", p.name, p.duration,
+                 p.motions_run ? "run" : "hold");
+  }
+  if (sc.bulk) {
+    // Validates the link as the run does (InputError naming bulk.link).
+    const BulkMeter meter(*sc.bulk, m, built.state,
+                          m.machine->description.link_poses(built.state.machine_position));
+    fmt::print("  bulk: link '{}', area {:.4g} m^2, height at position 0 {:.4g} m\n", sc.bulk->link,
+               sc.bulk->area, sc.bulk->height_at_zero);
+  }
   fmt::print("  output every {:.4g} s, vtk {}\n", m.output_every, sc.output.vtk ? "on" : "off");
   for (const ExpectSpec& x : sc.expect) {
     switch (x.kind) {

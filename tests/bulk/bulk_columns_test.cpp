@@ -1,0 +1,84 @@
+// sensors.csv of a scenario with a `bulk:` block (interface.md "Bulk, baler and restart"):
+// bulk.density = m / (area (height_at_zero - travel)) with the stems' mass computed here from
+// the scenario's geometry and density, travel = -plate.position (the plate presses along -z);
+// bulk.pressure = plate.fz / area; summary.json's final bulk_density and the mass balance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bulk_scenario.hpp"
+#include "cli_runner.hpp"
+#include "temp_dir.hpp"
+
+namespace stemsim::test {
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
+  TempDir dir("bulk-columns");
+  BulkBed b;
+  b.velocity = -1.0;  // reaches the bed (top 0.03 m) after about 0.12 s
+  b.phases = "  - {name: compress, duration: 0.125}\n";
+  b.every = 0.0025;
+  const auto file = dir.write("bulk.yaml", bulk_scenario(b));
+  const CliResult r =
+      run_stemsim_args({"run", file.string(), "--out", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output << r.err;
+
+  // Mass of the bed: count x wall density x tube section x length (unscaled).
+  const double R = 0.5 * 0.0035, Ri = R - 0.0005;
+  const double mass = b.count * 1500.0 * std::numbers::pi * (R * R - Ri * Ri) * b.length;
+  const double area = 0.0484, h0 = 0.15;
+
+  std::ifstream csv(dir / "out" / "sensors.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  const std::vector<std::string> header = split(line);
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t position = col("plate.position"), fz = col("plate.fz"),
+                    density = col("bulk.density"), pressure = col("bulk.pressure"),
+                    travel = col("bulk.travel");
+  col("kinetic_to_elastic");
+  int rows = 0;
+  double peak = 0.0, last_density = 0.0;
+  while (std::getline(csv, line)) {
+    const std::vector<std::string> cells = split(line);
+    const double q = std::stod(cells[position]);
+    const double expected = mass / (area * (h0 - (-q)));
+    EXPECT_NEAR(std::stod(cells[density]), expected, 1e-12 * expected) << line;
+    EXPECT_NEAR(std::stod(cells[travel]), -q, 1e-15);
+    const double p = std::stod(cells[fz]) / area;
+    EXPECT_NEAR(std::stod(cells[pressure]), p, 1e-9 * std::abs(p) + 1e-12);
+    peak = std::max(peak, p);
+    last_density = expected;
+    ++rows;
+  }
+  EXPECT_GT(rows, 40);
+  EXPECT_GT(peak, 0.0) << "the plate should reach the bed";
+
+  std::ifstream in(dir / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_NEAR(s.at("bulk_density").get<double>(), last_density, 1e-12 * last_density);
+  EXPECT_NEAR(s.at("bulk").at("mass_total").get<double>(), mass, 1e-12 * mass);
+  EXPECT_NEAR(s.at("bulk").at("mass_in_chamber").get<double>(), mass, 1e-12 * mass);
+  EXPECT_EQ(s.at("bulk").at("stems_outside").get<int>(), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "bulk_pressure_density.svg"));
+}
+
+}  // namespace
+}  // namespace stemsim::test

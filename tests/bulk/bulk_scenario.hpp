@@ -1,0 +1,69 @@
+#pragma once
+// Small bulk-box scenarios for the run tests: a few stems in the shipped box
+// (machines/bulk-box), laws and machine named by absolute paths, settings given here.
+#include <fmt/format.h>
+
+#include <string>
+
+#include "repo_paths.hpp"
+
+namespace stemsim::test {
+
+struct BulkBed {
+  int count = 12;
+  double length = 0.1;           // m
+  int segments = 4;
+  double mass_scaling = 1.0e4;
+  double fill_top = 0.03;        // m, top of the fill region
+  std::string orientation = "planar";
+  double velocity = -0.05;       // m/s, plate ramp
+  std::string phases;            // YAML list or "" (no phases)
+  std::string bulk = "bulk: {link: plate, area: 0.0484, height_at_zero: 0.15}\n";
+  std::string simulation_extra;  // more `simulation:` lines
+  double every = 0.001;          // s
+};
+
+inline std::string bulk_scenario(const BulkBed& b) {
+  const std::string press = source_path("machines/plate-press").string();
+  return fmt::format(R"(name: bulk-test
+machine: {}
+motion:
+  - joint: plate_slide
+    profile: {{type: ramp, velocity: {}}}
+materials:
+  wheat:
+    wall_density: 1500
+    youngs_modulus: 5.0e9
+    shear_modulus: 4.0e8
+    joint_damping: 0.05
+    contact:
+      steel: {{params: {}/wheat-steel.yaml}}
+      wheat: {{params: {}/wheat-wheat.yaml}}
+    friction: {{steel: 0.27, wheat: 0.23}}
+stems:
+  - material: wheat
+    count: {}
+    length: {}
+    outer_diameter: 0.0035
+    wall_thickness: 0.0005
+    segments: {}
+    placement:
+      type: fill
+      region: {{box: [[-0.09, -0.09, 0.003], [0.09, 0.09, {}]]}}
+      orientation: {}
+{}{}simulation:
+  time_step: auto
+  mass_scaling: {}
+  gravity: [0, 0, -9.81]
+  seed: 3
+{}output:
+  every: {}
+  vtk: false
+)",
+                     source_path("machines/bulk-box/bulk-box.urdf").string(), b.velocity, press,
+                     press, b.count, b.length, b.segments, b.fill_top, b.orientation,
+                     b.phases.empty() ? "" : "phases:\n" + b.phases, b.bulk, b.mass_scaling,
+                     b.simulation_extra, b.every);
+}
+
+}  // namespace stemsim::test

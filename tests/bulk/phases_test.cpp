@@ -1,0 +1,148 @@
+// Phases (README "Phases"): a settle phase ends by the energy criterion kinetic < fraction x
+// elastic before its max_time, or at max_time with a warning in the log and summary.json;
+// motions are idle while settling and run from the compression's start; a run whose
+// kinetic/elastic ratio exceeds the stated bound while the machine moves warns.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bulk_scenario.hpp"
+#include "cli_runner.hpp"
+#include "temp_dir.hpp"
+#include "text_file.hpp"
+
+namespace stemsim::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct RunResult {
+  CliResult cli;
+  nlohmann::json summary;
+  std::vector<std::vector<double>> rows;
+  std::vector<std::string> header;
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+RunResult run(const TempDir& dir, const std::string& text) {
+  const auto file = dir.write("bulk.yaml", text);
+  RunResult r;
+  r.cli = run_stemsim_args({"run", file.string(), "--out", (dir / "out").string(), "--quiet"});
+  std::ifstream in(dir / "out" / "summary.json");
+  if (in) r.summary = nlohmann::json::parse(in);
+  std::ifstream csv(dir / "out" / "sensors.csv");
+  std::string line;
+  if (std::getline(csv, line)) r.header = split(line);
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    for (const std::string& cell : split(line)) row.push_back(std::stod(cell));
+    r.rows.push_back(row);
+  }
+  return r;
+}
+
+int column(const RunResult& r, const std::string& name) {
+  for (std::size_t k = 0; k < r.header.size(); ++k)
+    if (r.header[k] == name) return static_cast<int>(k);
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+constexpr double kBound = 0.02;  // kinetic / elastic at which the settle ends
+
+BulkBed settling_bed(double max_time) {
+  BulkBed b;
+  b.phases = fmt::format(
+      "  - {{name: settle, until: {{kinetic_to_elastic: {}, max_time: {}}}, global_damping: 40}}\n"
+      "  - {{name: compress, duration: 0.01}}\n",
+      kBound, max_time);
+  return b;
+}
+
+TEST(Phases, SettleEndsByTheEnergyCriterion) {
+  TempDir dir("bulk-settle");
+  const RunResult r = run(dir, bulk_scenario(settling_bed(0.5)));
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output << r.cli.err;
+  const auto& settle = r.summary.at("phases").at(0);
+  EXPECT_EQ(settle.at("name"), "settle");
+  EXPECT_EQ(settle.at("ended_by"), "kinetic_to_elastic");
+  EXPECT_LT(settle.at("end").get<double>(), 0.5);
+  EXPECT_LT(settle.at("kinetic_to_elastic").get<double>(), kBound);
+  // Independently of the phase record: the energies of the summary are those of the run's
+  // end; the record at the settle's end (phase column 0 -> 1) shows the ratio below the bound.
+  const int phase = column(r, "phase"), ratio = column(r, "kinetic_to_elastic");
+  const int position = column(r, "plate.position");
+  double last_settle_ratio = INFINITY;
+  for (const auto& row : r.rows) {
+    if (row[phase] == 0) {
+      last_settle_ratio = row[ratio];
+      EXPECT_EQ(row[position], 0.0) << "the plate moved while settling";
+    }
+  }
+  EXPECT_LT(last_settle_ratio, kBound);
+  // The compression moves the plate at the ramp speed from the phase start.
+  const double start = settle.at("end").get<double>();
+  const auto& last = r.rows.back();
+  EXPECT_NEAR(last[position], -0.05 * (last[0] - start), 1e-9);
+  EXPECT_FALSE(r.summary.at("extra").contains("warnings")) << r.summary.dump(2);
+}
+
+TEST(Phases, MaxTimeEndsTheSettleWithAWarning) {
+  TempDir dir("bulk-maxtime");
+  const RunResult r = run(dir, bulk_scenario(settling_bed(0.002)));
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output << r.cli.err;
+  const auto& settle = r.summary.at("phases").at(0);
+  EXPECT_EQ(settle.at("ended_by"), "max_time");
+  EXPECT_NEAR(settle.at("end").get<double>(), 0.002, 1e-4);
+  EXPECT_THAT(r.cli.err, HasSubstr("phase 'settle'"));
+  EXPECT_THAT(r.cli.err, HasSubstr("reached max_time"));
+  EXPECT_THAT(r.summary.at("extra").at("warnings").dump(), HasSubstr("reached max_time"));
+}
+
+TEST(Phases, HoldKeepsThePlateWhereTheCompressionLeftIt) {
+  TempDir dir("bulk-hold");
+  BulkBed b;
+  b.phases =
+      "  - {name: compress, duration: 0.004}\n"
+      "  - {name: hold, duration: 0.003, motions: hold}\n";
+  const RunResult r = run(dir, bulk_scenario(b));
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output << r.cli.err;
+  const int position = column(r, "plate.position");
+  const double end = r.summary.at("phases").at(0).at("end").get<double>();
+  for (const auto& row : r.rows) {
+    const double expected = -0.05 * std::min(row[0], end);
+    EXPECT_NEAR(row[position], expected, 1e-12) << "t = " << row[0];
+  }
+  EXPECT_NEAR(r.summary.at("simulated_time").get<double>(), 0.007, 1e-4);
+}
+
+TEST(QuasiStatic, AFastPlateAtHighMassScalingWarns) {
+  TempDir dir("bulk-fast");
+  BulkBed b;
+  b.velocity = -2.0;  // m/s into a bed 1e5 times heavier than straw
+  b.mass_scaling = 1.0e5;
+  b.fill_top = 0.14;
+  b.simulation_extra = "  max_kinetic_to_elastic: 0.05\n";
+  b.bulk = "bulk: {link: plate, area: 0.0484, height_at_zero: 0.15}\n";
+  b.phases = "  - {name: compress, duration: 0.03}\n";
+  const RunResult r = run(dir, bulk_scenario(b));
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output << r.cli.err;
+  EXPECT_THAT(r.cli.err, HasSubstr("not quasi-static"));
+  EXPECT_FALSE(r.summary.at("quasi_static").at("passed").get<bool>());
+  EXPECT_EQ(r.summary.at("quasi_static").at("bound").get<double>(), 0.05);
+  EXPECT_THAT(r.summary.at("extra").at("warnings").dump(), HasSubstr("not quasi-static"));
+}
+
+}  // namespace
+}  // namespace stemsim::test
