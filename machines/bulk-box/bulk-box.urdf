@@ -58,6 +58,6 @@
     <child link="plate"/>
     <origin xyz="0 0 0.15" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.14" upper="0.14" effort="100000" velocity="10"/>
+    <limit lower="-0.148" upper="0.14" effort="100000" velocity="10"/>
   </joint>
 </robot>

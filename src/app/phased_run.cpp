@@ -17,7 +17,8 @@ double PhasedRun::first_phase_damping(const Scenario& sc) {
 PhasedRun::PhasedRun(const Scenario& sc, const Simulation& sim)
     : has_phases_(!sc.phases.empty()),
       phases_(sc.phases, sim.model().duration, sim.model().time_step),
-      watch_(sc.simulation.max_kinetic_to_elastic) {
+      watch_(sc.simulation.max_kinetic_to_elastic),
+      step_running_(phases_.motions_run()) {
   for (const PhaseSpec& p : sc.phases) phase_names_.push_back(p.name);
   if (sc.bulk) {
     bulk_.emplace(*sc.bulk, sim.model(), sim.state(), sim.link_poses());
@@ -34,20 +35,21 @@ std::vector<double> PhasedRun::record(const Simulation& sim) {
     const BulkReading r =
         bulk_->read(sim.model(), s, sim.link_poses(), sim.link_loads()[bulk_->moving_index()].force);
     out.insert(out.end(), {r.density, r.pressure, r.travel});
-    series_.add(s.time, r.density, r.pressure, static_cast<int>(phases_.phase_index()),
-                s.motions_running);
+    series_.add(s.time, r.density, r.pressure, static_cast<int>(step_phase_), step_running_);
     bulk_stems_behind_ = r.stems_behind;
     bulk_mass_total_ = r.mass_total;
     bulk_mass_ahead_ = r.mass_ahead;
   }
   if (!columns_.empty() && (bulk_ || has_phases_ || watch_.bound() > 0.0))
     out.push_back(kinetic_to_elastic(s.energy));
-  if (has_phases_) out.push_back(static_cast<double>(std::min(phases_.phase_index(), phases_.phase_count() - 1)));
+  if (has_phases_) out.push_back(static_cast<double>(step_phase_));
   return out;
 }
 
 bool PhasedRun::after_step(Simulation& sim) {
   watch_.observe(sim.state());
+  step_phase_ = phases_.phase_index();
+  step_running_ = phases_.motions_run();
   const bool more = phases_.advance(sim.state());
   if (more) {
     sim.set_motions_running(phases_.motions_run());

@@ -29,7 +29,8 @@ class PhasedRun {
 
   /// sensors.csv columns after the link columns (none without phases, bulk or a bound).
   const std::vector<std::string>& extra_columns() const { return columns_; }
-  /// Their values now (and the bulk series for the report).
+  /// Their values now (and the bulk series for the report); `phase` is the phase of the last
+  /// step, so the record at a phase's end belongs to that phase.
   std::vector<double> record(const Simulation& sim);
 
   /// After each step: quasi-static watch, phase ends, motions on or off. False: the run is over.
@@ -54,6 +55,9 @@ class PhasedRun {
   BulkSeries series_;
   std::vector<std::string> columns_;
   std::vector<std::string> phase_names_;
+  // Phase of the last step (a record at a phase's end belongs to the phase that ended).
+  std::size_t step_phase_ = 0;
+  bool step_running_ = true;
   int bulk_stems_behind_ = 0;
   double bulk_mass_total_ = 0.0, bulk_mass_ahead_ = 0.0;
 };

@@ -28,9 +28,11 @@ std::vector<std::string> split(const std::string& line) {
 TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
   TempDir dir("bulk-columns");
   BulkBed b;
-  b.velocity = -1.0;  // reaches the bed (top 0.03 m) after about 0.12 s
-  b.phases = "  - {name: compress, duration: 0.125}\n";
-  b.every = 0.0025;
+  // The plate (face at z = 0.15 m) reaches the stems lying on the floor (crossings up to 7 mm
+  // high) after about 0.286 s and ends at z = 4.5 mm.
+  b.velocity = -0.5;
+  b.phases = "  - {name: compress, duration: 0.291}\n";
+  b.every = 0.005;
   const auto file = dir.write("bulk.yaml", bulk_scenario(b));
   const CliResult r =
       run_stemsim_args({"run", file.string(), "--out", (dir / "out").string(), "--quiet"});

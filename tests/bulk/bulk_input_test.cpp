@@ -75,7 +75,7 @@ INSTANTIATE_TEST_SUITE_P(
              "duration: 0.2", "phases.1.name"},
         Case{"NegativeArea", "", "bulk: {link: plate, area: -1, height_at_zero: 0.15}\n", "bulk:",
              "bulk.area"},
-        Case{"MissingHeight", "", "bulk:\n  link: plate\n  area: 0.0484\n", "bulk:",
+        Case{"MissingHeight", "", "bulk:\n  link: plate\n  area: 0.0484\n", "link: plate",
              "bulk.height_at_zero"},
         Case{"UnknownBulkKey", "",
              "bulk: {link: plate, area: 0.0484, height_at_zero: 0.15, volume: 2}\n", "bulk:",

@@ -63,7 +63,8 @@ stems:
                      source_path("machines/bulk-box/bulk-box.urdf").string(), b.velocity, press,
                      press, b.count, b.length, b.segments, b.fill_top, b.orientation,
                      b.phases.empty() ? "" : "phases:\n" + b.phases, b.bulk, b.mass_scaling,
-                     b.simulation_extra, b.every);
+                     (b.phases.empty() ? "  duration: 0.01\n" : "") + b.simulation_extra,
+                     b.every);
 }
 
 }  // namespace stemsim::test

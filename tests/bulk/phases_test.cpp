@@ -79,8 +79,8 @@ TEST(Phases, SettleEndsByTheEnergyCriterion) {
   EXPECT_EQ(settle.at("ended_by"), "kinetic_to_elastic");
   EXPECT_LT(settle.at("end").get<double>(), 0.5);
   EXPECT_LT(settle.at("kinetic_to_elastic").get<double>(), kBound);
-  // Independently of the phase record: the energies of the summary are those of the run's
-  // end; the record at the settle's end (phase column 0 -> 1) shows the ratio below the bound.
+  // Independently of the phase record: the last record of the settle (phase column 0, the
+  // phase's end is recorded) shows the ratio below the bound.
   const int phase = column(r, "phase"), ratio = column(r, "kinetic_to_elastic");
   const int position = column(r, "plate.position");
   double last_settle_ratio = INFINITY;
