@@ -109,6 +109,36 @@ void PhasedRun::summarize(nlohmann::json& doc) const {
   }
 }
 
+nlohmann::json PhasedRun::save() const {
+  return {{"phases", phases_.save()},
+          {"watch", watch_.save()},
+          {"step_phase", step_phase_},
+          {"step_running", step_running_},
+          {"bulk_series", {{"time", series_.time}, {"density", series_.density},
+                           {"pressure", series_.pressure}, {"phase", series_.phase},
+                           {"pressing", std::vector<int>(series_.pressing.begin(), series_.pressing.end())}}},
+          {"stems_behind", bulk_stems_behind_},
+          {"mass_total", bulk_mass_total_},
+          {"mass_ahead", bulk_mass_ahead_}};
+}
+
+void PhasedRun::restore(const nlohmann::json& j) {
+  phases_.restore(j.at("phases"));
+  watch_.restore(j.at("watch"));
+  step_phase_ = j.at("step_phase").get<std::size_t>();
+  step_running_ = j.at("step_running").get<bool>();
+  const auto& b = j.at("bulk_series");
+  series_.time = b.at("time").get<std::vector<double>>();
+  series_.density = b.at("density").get<std::vector<double>>();
+  series_.pressure = b.at("pressure").get<std::vector<double>>();
+  series_.phase = b.at("phase").get<std::vector<int>>();
+  const auto pressing = b.at("pressing").get<std::vector<int>>();
+  series_.pressing.assign(pressing.begin(), pressing.end());
+  bulk_stems_behind_ = j.at("stems_behind").get<int>();
+  bulk_mass_total_ = j.at("mass_total").get<double>();
+  bulk_mass_ahead_ = j.at("mass_ahead").get<double>();
+}
+
 void PhasedRun::write_plots(const std::filesystem::path& out_dir) const {
   if (bulk_) write_bulk_plots(out_dir, series_, phase_names_);
 }

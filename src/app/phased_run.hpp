@@ -47,6 +47,12 @@ class PhasedRun {
   void summarize(nlohmann::json& doc) const;
   void write_plots(const std::filesystem::path& out_dir) const;
 
+  /// While the run goes on (the loop's condition; false at once for a finished run resumed).
+  bool running(const Simulation& sim) const { return phases_.running(sim.state()); }
+  /// Everything above for a checkpoint (RunDriverState::extra), and back.
+  nlohmann::json save() const;
+  void restore(const nlohmann::json& saved);
+
  private:
   bool has_phases_;
   PhaseController phases_;

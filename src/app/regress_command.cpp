@@ -52,10 +52,13 @@ void check_run(RegressRun& run, bool reference_may_be_missing) {
   run.results.clear();
   const fs::path summary_file = run.out_dir / "summary.json";
   const bool have_summary = fs::exists(summary_file);
-  if (run.run_exit == 3 || !have_summary) {
+  // A stopped run's summary is partial: its numbers are not the run's results.
+  if (run.run_exit == 3 || run.run_exit == kExitStopped || !have_summary) {
     const std::string why =
         run.run_exit == 3
             ? "the run became unstable: " + first_error_line(run.log)
+            : run.run_exit == kExitStopped
+            ? "the run was stopped by a signal before its end: " + first_error_line(run.log)
             : fmt::format("the run ended with exit code {}: {}", run.run_exit, first_error_line(run.log));
     for (const ExpectSpec& x : run.scenario.expect) run.results.push_back(error_result(x, why));
     if (run.run_exit == kExitBadInput) run.bad_input = true;
@@ -87,12 +90,13 @@ void check_run(RegressRun& run, bool reference_may_be_missing) {
   }
 }
 
-std::vector<ChildJob> child_jobs(const std::vector<RegressRun>& runs, int threads) {
+std::vector<ChildJob> child_jobs(const std::vector<RegressRun>& runs,
+                                 const std::vector<std::string>& thread_args) {
   std::vector<ChildJob> jobs;
   for (const RegressRun& r : runs) {
-    jobs.push_back({{"run", r.file.string(), "--out", r.out_dir.string(), "--quiet", "--threads",
-                     std::to_string(threads)},
-                    r.out_dir / "run.log"});
+    std::vector<std::string> args = {"run", r.file.string(), "--out", r.out_dir.string(), "--quiet"};
+    args.insert(args.end(), thread_args.begin(), thread_args.end());
+    jobs.push_back({std::move(args), r.out_dir / "run.log"});
   }
   return jobs;
 }
@@ -131,7 +135,7 @@ int regress_command(const RegressCommand& cmd) {
 
   const int jobs = std::max(1, cmd.jobs);
   const std::vector<ChildResult> ended = run_children(
-      child_jobs(runs, threads_per_child(cmd.threads, jobs)), jobs,
+      child_jobs(runs, child_thread_args(cmd.threads, jobs)), jobs,
       [&](std::size_t k, const ChildResult& c) {
         if (!cmd.quiet) {
           fmt::print(stderr, "regress: {} finished in {:.1f} s (exit {})\n", runs[k].scenario.name,
@@ -148,7 +152,7 @@ int regress_command(const RegressCommand& cmd) {
   if (cmd.update) {
     for (RegressRun& r : runs) {
       if (r.run_exit != 0 && r.run_exit != 1 && !fs::exists(r.out_dir / "summary.json")) continue;
-      if (r.run_exit == 3) continue;
+      if (r.run_exit == 3 || r.run_exit == kExitStopped) continue;
       try {
         for (const std::string& line : update_expectations(r)) fmt::print("update: {}\n", line);
         r.scenario = read_scenario(r.file);

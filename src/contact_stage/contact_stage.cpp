@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -42,6 +43,9 @@ class DemContactStage final : public ContactStage {
   const std::vector<LinkLoad>& link_loads() const override { return link_loads_; }
   const std::vector<Eigen::Isometry3d>& link_poses() const override { return link_poses_; }
   double residual_deformation(const Model& model, const State& state, int station) const override;
+  ContactHistory history() const override;
+  void restore(const Model& model, State& state, const ContactHistory& history) override;
+  void carry_stem_springs(const ContactHistory& history) override;
 
  private:
   void update_machine(State& state);
@@ -94,6 +98,10 @@ class DemContactStage final : public ContactStage {
   double stored_elastic_energy_ = 0.0;  // J, now
   double initial_elastic_energy_ = 0.0;  // J, at the first compute (the initial state)
   bool computed_ = false;                // compute() has run: initial_elastic_energy_ is set
+  // The positions and link poses the pair list was built from (checkpoints rebuild it).
+  std::vector<Vec3> rebuild_position_;
+  std::vector<Quat> rebuild_orientation_;
+  std::vector<Eigen::Isometry3d> rebuild_link_poses_;
 };
 
 DemContactStage::DemContactStage(const Model& model) {
@@ -146,13 +154,12 @@ void DemContactStage::carry_springs(const std::vector<std::pair<std::uint64_t, V
   springs_.assign(contact_count(), Vec3::Zero());
   if (old_springs.empty()) return;
   const auto n = static_cast<long>(contact_count());
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (long k = 0; k < n; ++k) {
+parallel_for(n, [&](long k) {
     const std::uint64_t key = contact_key(static_cast<std::size_t>(k));
     const auto it = std::lower_bound(old_springs.begin(), old_springs.end(), key,
                                      [](const auto& e, std::uint64_t x) { return e.first < x; });
     if (it != old_springs.end() && it->first == key) springs_[k] = it->second;
-  }
+  });
 }
 
 void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
@@ -227,6 +234,60 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
   through_.assign(link_contacts_.size(), 0);
   spring_keys_.resize(contact_count());
   for (std::size_t k = 0; k < contact_count(); ++k) spring_keys_[k] = contact_key(k);
+  rebuild_position_ = state.position;
+  rebuild_orientation_ = state.orientation;
+  rebuild_link_poses_ = link_poses_;
+}
+
+ContactHistory DemContactStage::history() const {
+  ContactHistory h;
+  h.built = computed_;
+  h.rebuild_position = rebuild_position_;
+  h.rebuild_orientation = rebuild_orientation_;
+  h.rebuild_link_poses = rebuild_link_poses_;
+  h.spring_keys = spring_keys_;
+  h.springs = springs_;
+  h.absorbed_elastic_work = absorbed_elastic_work_;
+  h.stored_elastic_energy = stored_elastic_energy_;
+  h.initial_elastic_energy = initial_elastic_energy_;
+  return h;
+}
+
+void DemContactStage::restore(const Model& model, State& state, const ContactHistory& h) {
+  if (h.built) {
+    // The list from the positions it was built from: the broadphase is fresh, so its first
+    // update rebuilds; candidate triangles are found from the same segment and link poses.
+    State at_rebuild;
+    at_rebuild.position = h.rebuild_position;
+    at_rebuild.orientation = h.rebuild_orientation;
+    link_poses_ = h.rebuild_link_poses;
+    springs_.clear();
+    spring_keys_.clear();
+    broadphase_->update(model, at_rebuild, link_poses_);
+    rebuild_contacts(model, at_rebuild);
+    if (spring_keys_ != h.spring_keys || h.springs.size() != spring_keys_.size()) {
+      throw std::runtime_error(fmt::format(
+          "the contact list rebuilt from the checkpoint ({} contacts) differs from the saved one "
+          "({} contacts)", spring_keys_.size(), h.spring_keys.size()));
+    }
+    springs_ = h.springs;
+  }
+  absorbed_elastic_work_ = h.absorbed_elastic_work;
+  stored_elastic_energy_ = h.stored_elastic_energy;
+  initial_elastic_energy_ = h.initial_elastic_energy;
+  computed_ = h.built;
+  update_machine(state);  // link poses and velocities of now (a pure function of the time)
+}
+
+void DemContactStage::carry_stem_springs(const ContactHistory& h) {
+  // rebuild_contacts carries springs_ by spring_keys_ into the new list.
+  springs_.clear();
+  spring_keys_.clear();
+  for (std::size_t k = 0; k < h.spring_keys.size() && k < h.springs.size(); ++k) {
+    if (!ContactHistory::is_stem_pair(h.spring_keys[k])) continue;
+    spring_keys_.push_back(h.spring_keys[k]);
+    springs_.push_back(h.springs[k]);
+  }
 }
 
 ContactPower DemContactStage::compute(const Model& model, State& state, StageTimer& timer,
@@ -246,8 +307,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
     const int threads = count >= 256 ? omp_get_max_threads() : 1;
     history_by_thread_.resize(std::max<std::size_t>(history_by_thread_.size(), threads));
     for (auto& h : history_by_thread_) h.items.clear();
-#pragma omp parallel num_threads(threads) if(threads > 1)
-    {
+    parallel_region(threads, [&] {
       AxisQuadrature q;
       ContactResult r;
       std::vector<HistoryCandidate>& history = history_by_thread_[omp_get_thread_num()].items;
@@ -313,7 +373,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
         }
         block_power_[block] = sums;
       }
-    }
+        });
     gather(model, state, power);
   });
   report_pass_through(model, state);
@@ -343,8 +403,7 @@ void DemContactStage::report_pass_through(const Model& model, const State& state
 
 void DemContactStage::gather(const Model& model, State& state, ContactPower& power) {
   const auto n = static_cast<long>(model.segments.size());
-#pragma omp parallel for schedule(static) if(n >= kParallelMinItems)
-  for (long s = 0; s < n; ++s) {
+parallel_for(n, [&](long s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (int e = seg_offsets_[s]; e < seg_offsets_[s + 1]; ++e) {
       const int k = seg_entries_[e] / 2;
@@ -360,7 +419,7 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
     }
     state.force[s] += f;
     state.torque[s] += t;
-  }
+  });
   for (const ContactPower& b : block_power_) {
     power.elastic_energy += b.elastic_energy;
     power.contact_count += b.contact_count;
@@ -386,12 +445,11 @@ void DemContactStage::update_history(const Model& model, State& state) {
   for (const auto& history : history_by_thread_) candidates += history.items.size();
   const auto stations = static_cast<long>(state.d_max.size());
   const int threads = candidates >= static_cast<std::size_t>(kParallelMinItems) ? omp_get_max_threads() : 1;
-#pragma omp parallel num_threads(threads) if(threads > 1)
-  {
+  parallel_region(threads, [&] {
     const auto [first, last] = thread_block(stations, omp_get_num_threads(), omp_get_thread_num());
     for (const auto& history : history_by_thread_)
       apply_history(history.items, state, static_cast<int>(first), static_cast<int>(last));
-  }
+    });
 }
 
 double DemContactStage::residual_deformation(const Model& model, const State& state,

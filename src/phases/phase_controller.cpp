@@ -60,6 +60,29 @@ void PhaseController::end_phase(const State& state, const std::string& why) {
   start_ = state.time;
 }
 
+nlohmann::json PhaseController::save() const {
+  nlohmann::json records = nlohmann::json::array();
+  for (const PhaseRecord& r : records_)
+    records.push_back({{"name", r.name}, {"start", r.start}, {"end", r.end},
+                       {"ended_by", r.ended_by}, {"kinetic_to_elastic", r.kinetic_to_elastic},
+                       {"motions_run", r.motions_run}});
+  return {{"current", current_}, {"start", start_}, {"records", records}, {"warnings", warnings_}};
+}
+
+void PhaseController::restore(const nlohmann::json& j) {
+  current_ = j.at("current").get<std::size_t>();
+  start_ = j.at("start").get<double>();
+  records_.clear();
+  for (const auto& r : j.at("records"))
+    records_.push_back({r.at("name").get<std::string>(), r.at("start").get<double>(),
+                        r.at("end").get<double>(), r.at("ended_by").get<std::string>(),
+                        r.at("kinetic_to_elastic").is_number()
+                            ? r.at("kinetic_to_elastic").get<double>()
+                            : std::numeric_limits<double>::infinity(),
+                        r.at("motions_run").get<bool>()});
+  warnings_ = j.at("warnings").get<std::vector<std::string>>();
+}
+
 bool PhaseController::advance(const State& state) {
   if (finished()) return false;
   const double half_step = 0.5 * time_step_;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "model/state.hpp"
 #include "scenario/scenario.hpp"
 
@@ -39,6 +41,15 @@ class PhaseController {
   /// over. Returns true while the run goes on.
   bool advance(const State& state);
   bool finished() const { return current_ >= phases_.size(); }
+  /// False once the run is over at `state` (finished, or at the run's cap).
+  bool running(const State& state) const {
+    return !finished() && state.time < duration_ - 0.5 * time_step_;
+  }
+
+  /// The controller's progress (current phase, its start, the records and warnings so far)
+  /// for a checkpoint, and back.
+  nlohmann::json save() const;
+  void restore(const nlohmann::json& saved);
 
   std::size_t phase_index() const { return current_; }
   std::size_t phase_count() const { return phases_.size(); }

@@ -26,6 +26,20 @@ void QuasiStaticWatch::observe(const State& state) {
   }
 }
 
+nlohmann::json QuasiStaticWatch::save() const {
+  return {{"moving", moving_steps_}, {"exceeded", exceeded_steps_},
+          {"largest", std::isfinite(largest_) ? nlohmann::json(largest_) : nlohmann::json(nullptr)},
+          {"t_largest", t_largest_}, {"t_first", t_first_}};
+}
+
+void QuasiStaticWatch::restore(const nlohmann::json& j) {
+  moving_steps_ = j.at("moving").get<long long>();
+  exceeded_steps_ = j.at("exceeded").get<long long>();
+  largest_ = j.at("largest").is_number() ? j.at("largest").get<double>() : INFINITY;
+  t_largest_ = j.at("t_largest").get<double>();
+  t_first_ = j.at("t_first").get<double>();
+}
+
 std::vector<std::string> QuasiStaticWatch::warnings(double mass_scaling) const {
   if (exceeded_steps_ == 0) return {};
   return {fmt::format(

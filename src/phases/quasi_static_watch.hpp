@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "model/state.hpp"
 
 namespace stemsim {
@@ -27,6 +29,9 @@ class QuasiStaticWatch {
   double first_exceeded() const { return t_first_; }      // s, -1 = never
   /// A warning line when the bound was exceeded, else empty.
   std::vector<std::string> warnings(double mass_scaling) const;
+  /// The counters, for a checkpoint, and back.
+  nlohmann::json save() const;
+  void restore(const nlohmann::json& saved);
 
  private:
   double bound_;

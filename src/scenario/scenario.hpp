@@ -263,6 +263,7 @@ struct OutputSpec {
   bool vtk = true;
   bool plots = true;
   std::vector<ProbeSpec> probes;
+  double checkpoint_every = 0.0;  // s of simulated time between checkpoints (0 = none)
 };
 
 /// One `expect:` entry (interface.md "Regression, sweeps, reports"): a summary metric against a
@@ -297,6 +298,9 @@ struct Scenario {
   std::vector<ExpectSpec> expect;
   std::vector<PhaseSpec> phases;  // empty: one phase of simulation.duration, motions run
   std::optional<BulkSpec> bulk;
+  /// Hash of the resolved content (the YAML after --set overrides, params files, URDF, motion
+  /// tables; not output.checkpoint_every): a checkpoint resumes only the scenario it came from.
+  std::string content_hash;
   /// Line of every key read (dotted path -> 1-based line), for messages raised after parsing.
   std::map<std::string, int> key_lines;
   int line_of(const std::string& key) const {
