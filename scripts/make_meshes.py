@@ -7,11 +7,11 @@ meshes/plate.stl     100 x 100 x 5 mm box, x, y in [-50, 50], z in [-5, 0] (top 
                      vertices (exercises vertex welding and adjacency).
 meshes/cylinder.stl  radius 5 mm, length 100 mm, along z, centred; 48 facets; rim vertex k at
                      angle 2 pi k / 48 from +x (so it reaches exactly +-5 mm in x and y).
-meshes/bulk-box.stl  open-top container (machines/bulk-box): inside 220 x 220 mm, x, y in
-                     [-110, 110], floor top at z = 0, inner walls up to z = 300; walls and floor
+meshes/bulk-box.stl  open-top container (machines/bulk-box): inside 120 x 120 mm, x, y in
+                     [-60, 60], floor top at z = 0, inner walls up to z = 150; walls and floor
                      10 mm thick. One closed (concave) solid: outer box minus the cavity, the rim
                      at z = 300 closing it. Each face is a 4 x 4 grid (the floor 8 x 8).
-meshes/bulk-plate.stl  pressing plate 218 x 218 x 10 mm, x, y in [-109, 109], z in [0, 10]
+meshes/bulk-plate.stl  pressing plate 118 x 118 x 10 mm, x, y in [-59, 59], z in [0, 10]
                      (bottom face, the pressing face, at z = 0), faces 8 x 8 / 8 x 1 grids.
 Run from anywhere: /usr/bin/python3 scripts/make_meshes.py
 """
@@ -77,7 +77,7 @@ def cylinder(radius=5.0, length=100.0, sides=48):
     return tris
 
 
-def open_box(inner=220.0, height=300.0, wall=10.0, n=4):
+def open_box(inner=120.0, height=150.0, wall=10.0, n=4):
     """Closed solid of a container open at the top (outward normals, counter-clockwise).
     Conforming grids: every face is n x n, the rim joins the outer and inner outlines (4 n
     points each, corners on corners), so every edge is shared by exactly two triangles."""
@@ -116,7 +116,7 @@ def open_box(inner=220.0, height=300.0, wall=10.0, n=4):
     return tris
 
 
-def pressing_plate(size=218.0, thickness=10.0, n=8):
+def pressing_plate(size=118.0, thickness=10.0, n=8):
     """Plate with its bottom (pressing) face at z = 0, body above it."""
     return [tuple(p + np.array([0, 0, thickness]) for p in tri)
             for tri in plate(size, size, thickness, n)]

@@ -15,26 +15,28 @@ materials:
     friction: {steel: 0.27, wheat: 0.23}
 stems:
   - material: wheat
-    count: 150
-    length: 0.2
+    count: 70
+    length: 0.08
     outer_diameter: 0.0035
     wall_thickness: 0.0005
-    segments: 5
+    segments: 4
     placement:
       type: fill
-      region: {box: [[-0.105, -0.105, 0.003], [0.105, 0.105, 0.07]]}
+      region: {box: [[-0.052, -0.052, 0.003], [0.052, 0.052, 0.045]]}
       orientation: planar
-    initial_velocity: [0, 0, -0.3]
+    initial_velocity: [0, 0, -0.2]
 phases:
-  - {name: settle, until: {kinetic_to_elastic: 1.0e-2, max_time: 0.15}}
-  - {name: compress, duration: 0.8}
-  - {name: hold, duration: 0.2, motions: hold}
-bulk: {link: plate, area: 0.0484, height_at_zero: 0.15}
+  - {name: pour, duration: 0.12, motions: hold}
+  - {name: settle, until: {kinetic_to_elastic: 1.0e-2, max_time: 0.08}, global_damping: 5}
+  - {name: compress, duration: 0.2}
+  - {name: hold, duration: 0.03, motions: hold}
+bulk: {link: plate, area: 0.0144, height_at_zero: 0.048}
 simulation:
   time_step: auto
-  mass_scaling: 1000
-  gravity: [0, 0, -9.81]
+  mass_scaling: 1.0e4
+  history_stations: 8
+  gravity: [0, 0, -0.0981]
   seed: 1
 output:
-  every: 0.005
+  every: 0.002
   vtk: false

@@ -11,14 +11,14 @@ namespace stemsim::test {
 
 struct BulkBed {
   int count = 12;
-  double length = 0.1;           // m
+  double length = 0.07;          // m
   int segments = 4;
   double mass_scaling = 1.0e4;
   double fill_top = 0.03;        // m, top of the fill region
   std::string orientation = "planar";
   double velocity = -0.05;       // m/s, plate ramp
   std::string phases;            // YAML list or "" (no phases)
-  std::string bulk = "bulk: {link: plate, area: 0.0484, height_at_zero: 0.15}\n";
+  std::string bulk = "bulk: {link: plate, area: 0.0144, height_at_zero: 0.048}\n";
   std::string simulation_extra;  // more `simulation:` lines
   double every = 0.001;          // s
 };
@@ -49,7 +49,7 @@ stems:
     segments: {}
     placement:
       type: fill
-      region: {{box: [[-0.09, -0.09, 0.003], [0.09, 0.09, {}]]}}
+      region: {{box: [[-0.05, -0.05, 0.003], [0.05, 0.05, {}]]}}
       orientation: {}
 {}{}simulation:
   time_step: auto

@@ -59,8 +59,8 @@ TEST(BulkFill, DenseRandomAndPlanarFillsHaveNoOverlaps) {
   for (const std::string orientation : {"random", "planar"}) {
     SCOPED_TRACE(orientation);
     const BuiltScenario built =
-        build({"stems.0.placement.orientation=" + orientation, "stems.0.length=0.05",
-               "stems.0.count=400"});
+        build({"stems.0.placement.orientation=" + orientation, "stems.0.length=0.03",
+               "stems.0.count=150"});
     EXPECT_GE(smallest_gap(axes(built)), 0.0);
   }
 }

@@ -132,10 +132,9 @@ TEST(QuasiStatic, AFastPlateAtHighMassScalingWarns) {
   BulkBed b;
   b.velocity = -2.0;  // m/s into a bed 1e5 times heavier than straw
   b.mass_scaling = 1.0e5;
-  b.fill_top = 0.14;
+  b.fill_top = 0.03;
   b.simulation_extra = "  max_kinetic_to_elastic: 0.05\n";
-  b.bulk = "bulk: {link: plate, area: 0.0484, height_at_zero: 0.15}\n";
-  b.phases = "  - {name: compress, duration: 0.03}\n";
+  b.phases = "  - {name: compress, duration: 0.015}\n";
   const RunResult r = run(dir, bulk_scenario(b));
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output << r.cli.err;
   EXPECT_THAT(r.cli.err, HasSubstr("not quasi-static"));
