@@ -2,7 +2,7 @@ name: bulk-box
 machine: bulk-box.urdf
 motion:
   - joint: plate_slide
-    profile: {type: ramp, velocity: -0.1}
+    profile: {type: table, file: stroke.csv}
 materials:
   wheat:
     wall_density: 1500
@@ -28,7 +28,7 @@ stems:
 phases:
   - {name: pour, duration: 0.12, motions: hold}
   - {name: settle, until: {kinetic_to_elastic: 1.0e-2, max_time: 0.08}, global_damping: 5}
-  - {name: compress, duration: 0.2}
+  - {name: compress, duration: 0.23}
   - {name: hold, duration: 0.03, motions: hold}
 bulk: {link: plate, area: 0.0144, height_at_zero: 0.048}
 simulation:
@@ -39,4 +39,5 @@ simulation:
   seed: 1
 output:
   every: 0.002
+  plots: true
   vtk: false

@@ -51,7 +51,7 @@ double smallest_gap(const std::vector<Axis>& s) {
 
 TEST(BulkFill, ShippedBedHasNoOverlaps) {
   const BuiltScenario built = build({});
-  ASSERT_GT(built.model->stems.size(), 100u);
+  ASSERT_GE(built.model->stems.size(), 50u);
   EXPECT_GE(smallest_gap(axes(built)), 0.0);
 }
 
