@@ -57,7 +57,10 @@ int check_command(const CheckCommand& cmd) {
     fmt::print("  bulk: link '{}', area {:.4g} m^2, height at position 0 {:.4g} m\n", sc.bulk->link,
                sc.bulk->area, sc.bulk->height_at_zero);
   }
-  fmt::print("  output every {:.4g} s, vtk {}\n", m.output_every, sc.output.vtk ? "on" : "off");
+  fmt::print("  output every {:.4g} s, vtk {}", m.output_every, sc.output.vtk ? "on" : "off");
+  if (sc.output.checkpoint_every > 0.0)
+    fmt::print(", checkpoint every {:.4g} s", sc.output.checkpoint_every);
+  fmt::print("\n");
   for (const ExpectSpec& x : sc.expect) {
     switch (x.kind) {
       case ExpectSpec::Kind::Value:
