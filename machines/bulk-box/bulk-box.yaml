@@ -15,22 +15,22 @@ materials:
     friction: {steel: 0.27, wheat: 0.23}
 stems:
   - material: wheat
-    count: 70
-    length: 0.08
+    count: 60
+    length: 0.1
     outer_diameter: 0.0035
     wall_thickness: 0.0005
     segments: 4
     placement:
       type: fill
-      region: {box: [[-0.052, -0.052, 0.003], [0.052, 0.052, 0.045]]}
+      region: {box: [[-0.09, -0.09, 0.003], [0.09, 0.09, 0.03]]}
       orientation: planar
     initial_velocity: [0, 0, -0.2]
 phases:
-  - {name: pour, duration: 0.12, motions: hold}
-  - {name: settle, until: {kinetic_to_elastic: 1.0e-2, max_time: 0.08}, global_damping: 5}
-  - {name: compress, duration: 0.23}
-  - {name: hold, duration: 0.03, motions: hold}
-bulk: {link: plate, area: 0.0144, height_at_zero: 0.048}
+  - {name: pour, duration: 0.08, motions: hold}
+  - {name: settle, until: {kinetic_to_elastic: 1.0e-2, max_time: 0.04}, global_damping: 10}
+  - {name: compress, duration: 0.15}
+  - {name: hold, duration: 0.02, motions: hold}
+bulk: {link: plate, area: 0.0484, height_at_zero: 0.045}
 simulation:
   time_step: auto
   mass_scaling: 1.0e4

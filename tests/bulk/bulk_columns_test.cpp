@@ -28,10 +28,10 @@ std::vector<std::string> split(const std::string& line) {
 TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
   TempDir dir("bulk-columns");
   BulkBed b;
-  // The plate (face at z = 0.048 m) reaches the stems lying on the floor (crossings up to 7 mm
-  // high) after about 0.082 s and ends at z = 4.5 mm.
+  // The plate (face at z = 0.045 m) reaches the stems lying on the floor (crossings up to 7 mm
+  // high) after about 0.076 s and ends at z = 4.5 mm.
   b.velocity = -0.5;
-  b.phases = "  - {name: compress, duration: 0.087}\n";
+  b.phases = "  - {name: compress, duration: 0.081}\n";
   b.every = 0.001;
   const auto file = dir.write("bulk.yaml", bulk_scenario(b));
   const CliResult r =
@@ -41,7 +41,7 @@ TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
   // Mass of the bed: count x wall density x tube section x length (unscaled).
   const double R = 0.5 * 0.0035, Ri = R - 0.0005;
   const double mass = b.count * 1500.0 * std::numbers::pi * (R * R - Ri * Ri) * b.length;
-  const double area = 0.0144, h0 = 0.048;
+  const double area = 0.0484, h0 = 0.045;
 
   std::ifstream csv(dir / "out" / "sensors.csv");
   std::string line;

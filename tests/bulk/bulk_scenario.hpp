@@ -18,7 +18,7 @@ struct BulkBed {
   std::string orientation = "planar";
   double velocity = -0.05;       // m/s, plate ramp
   std::string phases;            // YAML list or "" (no phases)
-  std::string bulk = "bulk: {link: plate, area: 0.0144, height_at_zero: 0.048}\n";
+  std::string bulk = "bulk: {link: plate, area: 0.0484, height_at_zero: 0.045}\n";
   std::string simulation_extra;  // more `simulation:` lines
   double every = 0.001;          // s
 };
@@ -49,7 +49,7 @@ stems:
     segments: {}
     placement:
       type: fill
-      region: {{box: [[-0.05, -0.05, 0.003], [0.05, 0.05, {}]]}}
+      region: {{box: [[-0.09, -0.09, 0.003], [0.09, 0.09, {}]]}}
       orientation: {}
 {}{}simulation:
   time_step: auto

@@ -130,11 +130,13 @@ TEST(Phases, HoldKeepsThePlateWhereTheCompressionLeftIt) {
 TEST(QuasiStatic, AFastPlateAtHighMassScalingWarns) {
   TempDir dir("bulk-fast");
   BulkBed b;
-  b.velocity = -2.0;  // m/s into a bed 1e5 times heavier than straw
+  // The plate moves at 1 m/s (1 cm, not down to the bed) over a bed 1e5 times heavier than
+  // straw that is still landing: kinetic energy far above the elastic energy of its contacts.
+  b.velocity = -1.0;
   b.mass_scaling = 1.0e5;
   b.fill_top = 0.03;
   b.simulation_extra = "  max_kinetic_to_elastic: 0.05\n";
-  b.phases = "  - {name: compress, duration: 0.015}\n";
+  b.phases = "  - {name: compress, duration: 0.01}\n";
   const RunResult r = run(dir, bulk_scenario(b));
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output << r.cli.err;
   EXPECT_THAT(r.cli.err, HasSubstr("not quasi-static"));
