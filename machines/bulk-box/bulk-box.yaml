@@ -1,3 +1,13 @@
+# Bulk compression in the bulk box (machines/README.md, README "Phases, bulk compression and
+# quasi-static control"): 60 wheat straws (0.1 m, 4 segments) laid flat by a planar fill and
+# poured at 0.2 m/s onto the floor, settled (energy criterion, at most 0.04 s, with extra
+# damping), pressed by the plate along stroke.csv (30 mm in 0.05 s down to the bed, then 5 mm at
+# 0.05 m/s) and held 0.02 s for relaxation. Mass scaling 1e4 (time step 2.2e-5 s) with gravity
+# 0.0981 m/s^2: the stems weigh 100 times their true weight (gravity acts on the scaled mass),
+# the bed's weight is 0.86 kPa on the floor. A demonstration of the pipeline within a CI
+# budget, not a quasi-static test: at this mass scaling the settle does not reach its criterion
+# and the compression exceeds the quasi-static bound (both warn), and a few stems slip past the
+# plate's edge (reported as stems_outside).
 name: bulk-box
 machine: bulk-box.urdf
 motion:
@@ -41,3 +51,9 @@ output:
   every: 0.002
   plots: true
   vtk: false
+expect:
+  # Mass conservation (expected_bulk.py, from count, tube section, length and wall density):
+  # stems are never removed, whatever leaves the chamber.
+  - {metric: bulk.mass_total, value: 0.0424115008, rel_tol: 1.0e-9}
+  # Conservation of energy: work in = stored + dissipated (ledger, physics.md §5).
+  - {metric: energy.balance_error, min: 0, max: 0.01}
