@@ -74,6 +74,7 @@ class ResidualContact : public ::testing::Test {
     const Model& model = *c.built.model;
     State s = c.built.state;  // build pose, virgin history
     s.time = c.crushed.time;  // the top plate is lifted out of the way
+    s.motion_time = c.crushed.motion_time;  // (the motions follow their own clock)
     s.machine_position = c.crushed.machine_position;
     s.d_max = history.d_max;
     s.damaged = history.damaged;
