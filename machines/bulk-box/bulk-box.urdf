@@ -51,13 +51,13 @@
     <parent link="floor"/><child link="wall_y_hi"/>
     <origin xyz="0 0.115 0.15" rpy="0 0 0"/>
   </joint>
-  <!-- At position 0 the plate's pressing face is at z = 0.045 m; negative positions press
-       down: the chamber under the plate is 0.045 m + position high. -->
+  <!-- At position 0 the plate's pressing face is at z = 0.035 m; negative positions press
+       down: the chamber under the plate is 0.035 m + position high. -->
   <joint name="plate_slide" type="prismatic">
     <parent link="floor"/>
     <child link="plate"/>
-    <origin xyz="0 0 0.045" rpy="0 0 0"/>
+    <origin xyz="0 0 0.035" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.043" upper="0.25" effort="100000" velocity="10"/>
+    <limit lower="-0.033" upper="0.26" effort="100000" velocity="10"/>
   </joint>
 </robot>

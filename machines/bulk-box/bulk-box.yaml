@@ -38,9 +38,9 @@ stems:
 phases:
   - {name: pour, duration: 0.08, motions: hold}
   - {name: settle, until: {kinetic_to_elastic: 1.0e-2, max_time: 0.04}, global_damping: 10}
-  - {name: compress, duration: 0.15}
+  - {name: compress, duration: 0.26}
   - {name: hold, duration: 0.02, motions: hold}
-bulk: {link: plate, area: 0.0484, height_at_zero: 0.045}
+bulk: {link: plate, area: 0.0484, height_at_zero: 0.035}
 simulation:
   time_step: auto
   mass_scaling: 1.0e4

@@ -28,10 +28,12 @@ std::vector<std::string> split(const std::string& line) {
 TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
   TempDir dir("bulk-columns");
   BulkBed b;
-  // The plate (face at z = 0.045 m) reaches the stems lying on the floor (crossings up to 7 mm
-  // high) after about 0.076 s and ends at z = 4.5 mm.
+  // The plate (face at z = 0.035 m) comes down to the stems lying on the floor (crossings
+  // high; crushed under their weight x 1e4 to below 3 mm) and ends at z = 2.75 mm, touching the highest.
   b.velocity = -0.5;
-  b.phases = "  - {name: compress, duration: 0.081}\n";
+  b.fill_top = 0.012;  // the stems lie on the floor before the plate comes (a plate meeting
+                       // falling stems at 0.5 m/s can push one through it: not this test)
+  b.phases = "  - {name: compress, duration: 0.0645}\n";
   b.every = 0.001;
   const auto file = dir.write("bulk.yaml", bulk_scenario(b));
   const CliResult r =
@@ -41,7 +43,7 @@ TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
   // Mass of the bed: count x wall density x tube section x length (unscaled).
   const double R = 0.5 * 0.0035, Ri = R - 0.0005;
   const double mass = b.count * 1500.0 * std::numbers::pi * (R * R - Ri * Ri) * b.length;
-  const double area = 0.0484, h0 = 0.045;
+  const double area = 0.0484, h0 = 0.035;
 
   std::ifstream csv(dir / "out" / "sensors.csv");
   std::string line;

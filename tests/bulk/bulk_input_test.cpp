@@ -50,7 +50,7 @@ TEST_P(BadBulkInput, ExitsTwoNamingFileLineAndKey) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
 }
 
-const std::string kBulk = "bulk: {link: plate, area: 0.0484, height_at_zero: 0.045}\n";
+const std::string kBulk = "bulk: {link: plate, area: 0.0484, height_at_zero: 0.035}\n";
 
 INSTANTIATE_TEST_SUITE_P(
     Phases, BadBulkInput,
@@ -73,16 +73,16 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"DuplicateName",
              "  - {name: press, duration: 0.1}\n  - {name: press, duration: 0.2}\n", kBulk,
              "duration: 0.2", "phases.1.name"},
-        Case{"NegativeArea", "", "bulk: {link: plate, area: -1, height_at_zero: 0.045}\n", "bulk:",
+        Case{"NegativeArea", "", "bulk: {link: plate, area: -1, height_at_zero: 0.035}\n", "bulk:",
              "bulk.area"},
         Case{"MissingHeight", "", "bulk:\n  link: plate\n  area: 0.0484\n", "link: plate",
              "bulk.height_at_zero"},
         Case{"UnknownBulkKey", "",
-             "bulk: {link: plate, area: 0.0484, height_at_zero: 0.045, volume: 2}\n", "bulk:",
+             "bulk: {link: plate, area: 0.0484, height_at_zero: 0.035, volume: 2}\n", "bulk:",
              "bulk.volume"},
-        Case{"UnknownLink", "", "bulk: {link: lid, area: 0.0484, height_at_zero: 0.045}\n",
+        Case{"UnknownLink", "", "bulk: {link: lid, area: 0.0484, height_at_zero: 0.035}\n",
              "bulk:", "bulk.link", "run"},
-        Case{"FixedLink", "", "bulk: {link: wall_x_lo, area: 0.0484, height_at_zero: 0.045}\n",
+        Case{"FixedLink", "", "bulk: {link: wall_x_lo, area: 0.0484, height_at_zero: 0.035}\n",
              "bulk:", "bulk.link", "run"}),
     [](const auto& info) { return info.param.name; });
 

@@ -18,9 +18,10 @@ struct BulkBed {
   std::string orientation = "planar";
   double velocity = -0.05;       // m/s, plate ramp
   std::string phases;            // YAML list or "" (no phases)
-  std::string bulk = "bulk: {link: plate, area: 0.0484, height_at_zero: 0.045}\n";
+  std::string bulk = "bulk: {link: plate, area: 0.0484, height_at_zero: 0.035}\n";
   std::string simulation_extra;  // more `simulation:` lines
   double every = 0.001;          // s
+  std::string output_extra;      // more `output:` lines
 };
 
 inline std::string bulk_scenario(const BulkBed& b) {
@@ -59,12 +60,12 @@ stems:
 {}output:
   every: {}
   vtk: false
-)",
+{})",
                      source_path("machines/bulk-box/bulk-box.urdf").string(), b.velocity, press,
                      press, b.count, b.length, b.segments, b.fill_top, b.orientation,
                      b.phases.empty() ? "" : "phases:\n" + b.phases, b.bulk, b.mass_scaling,
                      (b.phases.empty() ? "  duration: 0.01\n" : "") + b.simulation_extra,
-                     b.every);
+                     b.every, b.output_extra);
 }
 
 }  // namespace stemsim::test

@@ -134,7 +134,7 @@ TEST(QuasiStatic, AFastPlateAtHighMassScalingWarns) {
   // straw that is still landing: kinetic energy far above the elastic energy of its contacts.
   b.velocity = -1.0;
   b.mass_scaling = 1.0e5;
-  b.fill_top = 0.03;
+  b.fill_top = 0.02;
   b.simulation_extra = "  max_kinetic_to_elastic: 0.05\n";
   b.phases = "  - {name: compress, duration: 0.01}\n";
   const RunResult r = run(dir, bulk_scenario(b));
@@ -143,6 +143,42 @@ TEST(QuasiStatic, AFastPlateAtHighMassScalingWarns) {
   EXPECT_FALSE(r.summary.at("quasi_static").at("passed").get<bool>());
   EXPECT_EQ(r.summary.at("quasi_static").at("bound").get<double>(), 0.05);
   EXPECT_THAT(r.summary.at("extra").at("warnings").dump(), HasSubstr("not quasi-static"));
+}
+
+TEST(Phases, ResumeInsideASettleAndACompressionGivesTheUninterruptedRun) {
+  // A checkpoint inside the settle and one inside the compression: the phase, its start, the
+  // motion clock, the phase damping and the bulk series come back, so sensors.csv and the
+  // phase and bulk results of summary.json equal those of the run that was never stopped.
+  TempDir dir("bulk-resume");
+  BulkBed b = settling_bed(0.012);
+  b.phases += "  - {name: hold, duration: 0.004, motions: hold}\n";
+  b.output_extra = "  checkpoint_every: 0.005\n";
+  const auto file = dir.write("bulk.yaml", bulk_scenario(b));
+  const std::string whole = (dir / "whole").string();
+  CliResult r = run_stemsim_args({"run", file.string(), "--out", whole, "--quiet", "--threads", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.output << r.err;
+  const std::string csv = read_text(dir / "whole" / "sensors.csv");
+  std::ifstream in(dir / "whole" / "summary.json");
+  const nlohmann::json expected = nlohmann::json::parse(in);
+  ASSERT_EQ(expected.at("phases").at(0).at("ended_by"), "max_time");
+  for (const char* checkpoint : {"checkpoint-000002.ckpt", "checkpoint-000004.ckpt"}) {
+    SCOPED_TRACE(checkpoint);
+    const std::string out = (dir / checkpoint).string() + "-out";
+    r = run_stemsim_args({"run", file.string(), "--resume",
+                          (dir / "whole" / "checkpoints" / checkpoint).string(), "--out", out,
+                          "--quiet", "--threads", "2"});
+    ASSERT_EQ(r.exit_code, 0) << r.output << r.err;
+    EXPECT_EQ(read_text(std::filesystem::path(out) / "sensors.csv"), csv);
+    std::ifstream again(std::filesystem::path(out) / "summary.json");
+    const nlohmann::json got = nlohmann::json::parse(again);
+    for (const char* key : {"phases", "bulk", "bulk_density", "quasi_static"})
+      EXPECT_EQ(got.at(key), expected.at(key)) << key;
+    EXPECT_EQ(got.contains("faborode"), expected.contains("faborode"));
+    if (expected.contains("faborode")) {
+      EXPECT_EQ(got.at("faborode"), expected.at("faborode"));
+    }
+    EXPECT_EQ(got.at("extra").at("warnings"), expected.at("extra").at("warnings"));
+  }
 }
 
 }  // namespace
