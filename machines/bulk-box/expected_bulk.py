@@ -8,13 +8,13 @@ import math
 
 count, length = 60, 0.1                   # stems, m
 D, t, wall_density = 0.0035, 0.0005, 1500.0   # m, m, kg/m^3
-area, h0 = 0.0484, 0.045                  # m^2 (0.22 x 0.22 m inside), m (plate face at z = 0.045)
-travel = 0.035                            # m: stroke.csv's last position, reached at 0.15 s
+area, h0 = 0.0484, 0.035                  # m^2 (0.22 x 0.22 m inside), m (plate face at z = 0.035)
+travel = 0.025                            # m: stroke.csv's last position, reached at 0.26 s
 
 R, Ri = D / 2, D / 2 - t
 mass = count * wall_density * math.pi * (R * R - Ri * Ri) * length
 print(f"mass of the bed            {mass:.9g} kg")
 print(f"density before pressing    {mass / (area * h0):.9g} kg/m^3 (plate at position 0)")
 print(f"final density              {mass / (area * (h0 - travel)):.9g} kg/m^3 (travel {travel} m)")
-# The compression ends at the first whole step past 0.15 s - dt/2 (dt = 2.169e-5 s): the travel
-# is within 0.05 m/s x dt/2 = 5.4e-7 m of 0.035 m, 5.4e-5 of the final height 0.010 m.
+# The compression ends at the first whole step past 0.26 s - dt/2 (dt = 2.169e-5 s): the travel
+# is within 0.05 m/s x dt/2 = 5.4e-7 m of 0.025 m, 5.4e-5 of the final height 0.010 m.
