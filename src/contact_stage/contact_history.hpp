@@ -2,7 +2,8 @@
 // What the contact stage carries from one step to the next besides the State, so a checkpoint
 // (src/checkpoint) can hold it and a resumed run continues bit-identically: the friction
 // springs of the pair list, the positions that list was built from (the same positions give
-// the same list, in the same order), and the energies of the elastic balance.
+// the same list, in the same order), the energies of the elastic balance and the plastic-work
+// ledger's total.
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct ContactHistory {
   double absorbed_elastic_work = 0.0;   // J
   double stored_elastic_energy = 0.0;   // J, at the last compute
   double initial_elastic_energy = 0.0;  // J, at the first compute
+  double plastic_work = 0.0;            // J, PlasticWorkLedger total so far
 
   /// Whether a key names a contact between two stem segments (not a machine link).
   static bool is_stem_pair(std::uint64_t key) { return (key & 0x80000000u) == 0; }

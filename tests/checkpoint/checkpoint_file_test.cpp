@@ -58,6 +58,7 @@ Checkpoint sample_checkpoint() {
   h.spring_keys = {(1ull << 32) | 2u, (1ull << 32) | 0x80000000u};
   h.springs = {Vec3(v[4], v[0], v[1]), Vec3::Zero()};
   h.absorbed_elastic_work = v[5];
+  h.plastic_work = v[4];
   c.run.next_record = v[4];
   c.run.next_checkpoint = v[5];
   c.run.checkpoints_written = 3;
@@ -111,6 +112,7 @@ TEST(CheckpointFile, EveryNumberRoundTripsBitExactly) {
   expect_same_bits(h.springs, c.simulation.contacts.springs);
   EXPECT_TRUE(h.rebuild_link_poses[0].matrix() == c.simulation.contacts.rebuild_link_poses[0].matrix());
   EXPECT_EQ(bits(h.absorbed_elastic_work), bits(c.simulation.contacts.absorbed_elastic_work));
+  EXPECT_EQ(bits(h.plastic_work), bits(c.simulation.contacts.plastic_work));
   EXPECT_EQ(bits(r.run.next_record), bits(c.run.next_record));
   EXPECT_EQ(bits(r.run.next_checkpoint), bits(c.run.next_checkpoint));
   EXPECT_EQ(r.run.checkpoints_written, 3);
