@@ -67,6 +67,16 @@ std::string PhasedRun::progress_label() const {
 std::vector<std::string> PhasedRun::warnings(double mass_scaling) const {
   std::vector<std::string> out = phases_.warnings();
   for (const std::string& w : watch_.warnings(mass_scaling)) out.push_back(w);
+  if (bulk_) {
+    // A fit that explains little of the loading record is reported as it is, with a warning.
+    const nlohmann::json bulk = bulk_summary(series_, phase_names_);
+    if (bulk.contains("faborode") && bulk["faborode"]["r2"].get<double>() < 0.9)
+      out.push_back(fmt::format("the Faborode fit explains little of the loading record (R^2 = "
+                                "{:.3g} over {} records): pressure vs density is not the "
+                                "exponential law here (dynamic or too short a loading)",
+                                bulk["faborode"]["r2"].get<double>(),
+                                bulk["faborode"]["points"].get<int>()));
+  }
   if (bulk_ && bulk_stems_behind_ > 0) {
     out.push_back(fmt::format("{} stem(s) ended up behind the pressing link (outside the "
                               "chamber): they are not in bulk.density",
