@@ -8,6 +8,7 @@
 #include "app/energy_release_check.hpp"
 #include "app/expectation_check.hpp"
 #include "app/output_records.hpp"
+#include "app/phased_run.hpp"
 #include "app/progress.hpp"
 #include "app/run_summary.hpp"
 #include "app/stop_signal.hpp"
@@ -88,6 +89,9 @@ RunDriver::RunDriver(const Scenario& sc, const RunOptions& options) : sc_(sc), o
   omp_set_num_threads(thread_choice_.threads);
   threads_ = thread_choice_.threads;
   check_probes(sc, *built.model);
+  // The first phase decides whether the machine moves and the damping from the first step.
+  built.state.motions_running = PhasedRun::first_phase_runs(sc);
+  built.state.phase_damping = PhasedRun::first_phase_damping(sc);
   const CheckpointHeader now = make_checkpoint_header(sc, *built.model, built.state);
   const double every = sc.output.checkpoint_every;
   if (!options.resume.empty()) {
@@ -114,6 +118,8 @@ RunDriver::RunDriver(const Scenario& sc, const RunOptions& options) : sc_(sc), o
   } else {
     sim_ = std::make_unique<Simulation>(built.model, std::move(built.state));
   }
+  phased_ = std::make_unique<PhasedRun>(sc, *sim_);  // throws InputError for a bad bulk block
+  if (resumed_ && driver_.extra.contains("phased")) phased_->restore(driver_.extra.at("phased"));
   if (!resumed_) {
     probe_start_ = probe_positions(sc, *sim_);
     next_record_ = sim_->model().output_every;
@@ -125,7 +131,7 @@ RunDriver::~RunDriver() = default;
 
 void RunDriver::open_outputs(const std::optional<RunProgress>& resumed) {
   fs::create_directories(options_.out_dir);
-  log_ = std::make_unique<SensorLog>(moving_link_names(sim_->model()));
+  log_ = std::make_unique<SensorLog>(moving_link_names(sim_->model()), phased_->extra_columns());
   if (resumed)
     for (const SensorSample& s : resumed->samples) log_->add(s);
   // sensors.csv and the .pvd files are rewritten to what the checkpoint knew: rows and frames
@@ -164,7 +170,8 @@ void RunDriver::copy_earlier_frames(const RunProgress& resumed) const {
 void RunDriver::record() {
   sim_->timer().time(Stage::Output, [&] {
     if (!log_->link_names().empty()) {
-      const SensorSample s = sensor_sample(*sim_);
+      SensorSample s = sensor_sample(*sim_);
+      s.extra = phased_->record(*sim_);
       log_->add(s);
       sensors_->append(*log_, s);
     }
@@ -186,6 +193,8 @@ RunProgress RunDriver::progress() const {
   p.probe_start = probe_start_;
   p.wall_seconds = wall_seconds();
   p.driver = driver_;
+  p.driver.phase_index = static_cast<int>(phased_->phase_index());
+  p.driver.extra["phased"] = phased_->save();
   return p;
 }
 
@@ -222,29 +231,38 @@ nlohmann::json RunDriver::summary_document(double wall) const {
   // The plastic work of energy.dissipated.plastic comes from the laws' curves; this one from
   // the contact forces (their difference: the discretisation of the history).
   summary.extra["plastic_work_from_forces"] = sim_->plastic_work_from_forces();
-  const std::vector<std::string> warnings = energy_release_warnings(sim_->model(), sim_->state());
+  std::vector<std::string> warnings = energy_release_warnings(sim_->model(), sim_->state());
+  for (const std::string& w : phased_->warnings(sim_->model().mass_scaling)) warnings.push_back(w);
   if (!warnings.empty()) summary.extra["warnings"] = warnings;
   nlohmann::json doc = summary_to_json(summary);
   const nlohmann::json probes = probes_json(sc_, probe_start_, probe_positions(sc_, *sim_));
   if (!probes.empty()) doc["probes"] = probes;
+  phased_->summarize(doc);
   return doc;
 }
 
 void RunDriver::advance() {
   const Model& m = sim_->model();
   const double every = sc_.output.checkpoint_every;
-  ProgressLine progress(!options_.quiet, m.duration, sim_->state().time, sim_->state().step);
-  while (sim_->state().time < m.duration - 0.5 * m.time_step) {
+  ProgressLine progress(!options_.quiet, phased_->latest_end(), sim_->state().time,
+                        sim_->state().step);
+  const bool phases = !sc_.phases.empty();
+  for (bool more = phased_->running(*sim_); more;) {
     sim_->step();
+    const std::size_t phase = phased_->phase_index();
+    more = phased_->after_step(*sim_);
     if (sim_->state().time >= next_record_ - 0.5 * m.time_step) {
       record();
       next_record_ += m.output_every;
+    } else if (phases && (phase != phased_->phase_index() || !more)) {
+      record();  // every phase's end is in the records
     }
     if (every > 0.0 && sim_->state().time >= next_checkpoint_ - 0.5 * m.time_step) {
       next_checkpoint_ += every;
       write_checkpoint();
     }
-    progress.update(sim_->state().time, sim_->state().step);
+    progress.update(sim_->state().time, sim_->state().step, phased_->progress_label(),
+                    phased_->latest_end());
     if ((stop_signal_ = StopSignals::received()) != 0) break;
   }
   progress.finish();
@@ -293,7 +311,10 @@ RunOutcome RunDriver::finish(int exit_code, const std::string& failure) {
   if (stopped) doc["stopped"] = stop_signal_ == SIGINT ? "SIGINT" : "SIGTERM";
 
   if (exit_code != kExitUnstable) write_stems_csv(options_.out_dir / "stems.csv", segment_records(*sim_));
-  if (!log_->link_names().empty() && sc_.output.plots) write_force_plots(options_.out_dir, *sim_, *log_);
+  if (!log_->link_names().empty() && sc_.output.plots) {
+    write_force_plots(options_.out_dir, *sim_, *log_);
+    phased_->write_plots(options_.out_dir);
+  }
   bool all_passed = true;
   std::optional<InputError> expect_error;
   if (!stopped) {

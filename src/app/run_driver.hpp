@@ -21,6 +21,8 @@
 
 namespace stemsim {
 
+class PhasedRun;
+
 class RunDriver {
  public:
   /// Builds the model and the start state; reads and checks a --resume/--from checkpoint.
@@ -49,6 +51,7 @@ class RunDriver {
   int threads_ = 1;
   ThreadChoice thread_choice_;
   std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<PhasedRun> phased_;  // phases, bulk measurement, quasi-static watch
   std::unique_ptr<SensorLog> log_;
   std::optional<SensorCsvFile> sensors_;
   std::optional<VtkSeries> vtk_;

@@ -14,7 +14,7 @@ namespace stemsim {
 namespace {
 
 constexpr std::string_view kMagic = "STEMSIM-CHECKPOINT\n";
-constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::uint32_t kFormatVersion = 2;  // 2: motion clock, phase damping, extra columns
 
 nlohmann::json header_json(const CheckpointHeader& h) {
   return {{"stemsim_version", h.version},   {"scenario", h.scenario_name},
@@ -64,6 +64,9 @@ void put_state(BinaryWriter& w, const State& s) {
   w.tag("MACH");
   w.put(s.machine_position);
   w.put(s.machine_velocity);
+  w.put(s.motion_time);
+  w.put<std::uint8_t>(s.motions_running ? 1 : 0);
+  w.put(s.phase_damping);
   w.tag("ENER");
   const EnergyLedger& e = s.energy;
   for (const double v : {e.kinetic, e.elastic_joints, e.elastic_contacts, e.dissipated_damping,
@@ -91,6 +94,9 @@ void get_state(BinaryReader& r, State& s) {
   r.tag("MACH");
   r.get(s.machine_position);
   r.get(s.machine_velocity);
+  r.get(s.motion_time);
+  s.motions_running = r.get<std::uint8_t>() != 0;
+  r.get(s.phase_damping);
   r.tag("ENER");
   EnergyLedger& e = s.energy;
   for (double* v : {&e.kinetic, &e.elastic_joints, &e.elastic_contacts, &e.dissipated_damping,
@@ -157,6 +163,7 @@ void put_run(BinaryWriter& w, const RunProgress& p) {
     w.put(s.position);
     w.put(s.force);
     w.put(s.torque);
+    w.put(s.extra);
   }
   w.tag("VTKS");
   put_frames(w, p.vtk_stems);
@@ -186,6 +193,7 @@ void get_run(BinaryReader& r, RunProgress& p) {
     r.get(s.position);
     r.get(s.force);
     r.get(s.torque);
+    r.get(s.extra);
   }
   r.tag("VTKS");
   get_frames(r, p.vtk_stems);
