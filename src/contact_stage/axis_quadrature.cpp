@@ -335,6 +335,7 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
   run.side = 0;
   run.segment = segment;
   run.first = 0;
+  int current = 0;  // the run the points go to
   auto add_point = [&](double s, double weight, double overlap, const Vec3& normal_local,
                        const Vec3& surface_local) {
     if (overlap <= 0.0 || q.count >= AxisQuadrature::kMaxPoints) return;
@@ -347,7 +348,7 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     p.hist_a = history_at(model, segment, s);
     p.hist_b = HistoryAt{};
     p.s = s;
-    p.run = 0;
+    p.run = static_cast<std::uint8_t>(current);
     q.deepest = std::max(q.deepest, overlap);
   };
 
@@ -410,28 +411,48 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     }
     return s_in;
   };
-  bool started = false;
+  // One run per contact interval: a segment over two bumps (a roller pair, a ribbed plate)
+  // gets two runs, so no history node between them is interpolated across the gap.
+  bool open = false;
+  auto close_run = [&] {
+    AxisRun& r = q.runs[current];
+    r.last = q.count;
+    mark_outside_nodes(model, r, overlap_at);
+    open = false;
+  };
   for (int i = 0; i + 1 < samples; ++i) {
     const double d0 = overlap[i], d1 = overlap[i + 1];
     if (d0 <= 0.0 && d1 <= 0.0) continue;
     double lo = position[i], hi = position[i + 1];
     if (d0 <= 0.0) lo = edge(lo, hi);
     if (d1 <= 0.0) hi = edge(hi, lo);
-    if (!started) {
-      run.lo = lo;
-      run.lo_edge = d0 <= 0.0;
-      started = true;
+    if (!open) {
+      // A new run, or the last one continued when all are taken (kMaxRuns).
+      if (q.run_count < AxisQuadrature::kMaxRuns) {
+        current = q.run_count++;
+        AxisRun& r = q.runs[current];
+        r = AxisRun{};
+        r.side = 0;
+        r.segment = segment;
+        r.first = q.count;
+        r.lo = lo;
+        r.lo_edge = d0 <= 0.0;
+      }
+      open = true;
     }
-    run.hi = hi;
-    run.hi_edge = d1 <= 0.0;
+    AxisRun& r = q.runs[current];
+    r.hi = hi;
+    r.hi_edge = d1 <= 0.0;
     for_each_gauss_point(model, segment, lo, hi, [&](double s, double weight) {
       const MeshPointQuery m = query(s);
       add_point(s, weight, R - m.signed_distance, m.normal, m.point);
     });
+    if (d1 <= 0.0) close_run();
   }
-  run.last = q.count;
-  if (started) mark_outside_nodes(model, run, overlap_at);
-  if (q.count > 0) q.run_count = 1;
+  if (open) close_run();
+  // Runs without points (every quadrature point at zero overlap) are dropped from the end.
+  while (q.run_count > 0 && q.runs[q.run_count - 1].last <= q.runs[q.run_count - 1].first) --q.run_count;
+  if (q.count == 0) q.run_count = 0;
 }
 
 }  // namespace stemsim

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "geometry/mesh_primitives.hpp"
 #include "contact_stage/axis_quadrature.hpp"
@@ -122,6 +123,63 @@ TEST(MeshQuadrature, AxisOverThePlatesBorderSeesOnlyThePlateAndItsEdge) {
     // fast path taken here fails by far more than the quadrature error at the edge's kink.
     EXPECT_NEAR(sum, reference, 2e-3 * reference);
   }
+}
+
+
+// Two rollers under one segment (a ribbed part): each contact interval is its own run (the
+// history between them is not interpolated across the gap), and the overlap integral over
+// both equals the one computed here from the exact distance to the two faceted cylinders.
+TEST(MeshQuadrature, TwoRollersUnderOneSegmentGiveTwoRuns) {
+  Model m = one_segment_model();
+  m.stations_per_segment = 12;
+  constexpr double kRoller = 1.0e-3;  // m, roller radius
+  constexpr int kSides = 1024;
+  constexpr double kCentreX = 1.5e-3;  // m, rollers at x = +-1.5 mm, axes along y
+  const TriangleMesh one = make_cylinder_mesh(kRoller, 0.01, kSides);
+  // Turn the cylinders' z axes to y and place them at x = -1.5 mm and +1.5 mm.
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  for (const double x : {-kCentreX, kCentreX}) {
+    const int base = static_cast<int>(vertices.size());
+    for (const Vec3& v : one.vertices()) vertices.push_back(Vec3(v.x() + x, v.z(), -v.y()));
+    for (const auto& t : one.triangles()) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  const TriangleMesh rollers(vertices, triangles);
+  const double height = kRoller + kRadius - 1.0e-4;  // m, axis over the roller axes: 0.1 mm overlap
+  const double along = 2.0 * kHalfLength;
+  const Vec3 start(-kHalfLength, 0.0, height);
+  std::vector<int> all(rollers.triangle_count());
+  for (int t = 0; t < rollers.triangle_count(); ++t) all[t] = t;
+  AxisQuadrature q;
+  mesh_quadrature(m, SegmentAxis{start, Vec3::UnitX(), along}, 0, rollers,
+                  Eigen::Isometry3d::Identity(), all, q);
+  ASSERT_EQ(q.run_count, 2);
+  EXPECT_LT(q.runs[0].hi, q.runs[1].lo);  // disjoint, a gap between them
+  EXPECT_LT(q.runs[0].hi, kHalfLength);
+  EXPECT_GT(q.runs[1].lo, kHalfLength);
+  for (int i = 0; i < q.count; ++i) {
+    const AxisRun& r = q.runs[q.points[i].run];
+    EXPECT_GE(q.points[i].s, r.lo);
+    EXPECT_LE(q.points[i].s, r.hi);
+  }
+  double sum = 0.0;
+  for (int i = 0; i < q.count; ++i) sum += q.points[i].weight * q.points[i].overlap;
+  // Reference: distance from the axis point to the nearer roller's faceted section (the
+  // inscribed polygon: its face at the point's angle is kRoller cos(pi / kSides) from the axis).
+  constexpr int kSteps = 200000;
+  double reference = 0.0;
+  for (int i = 0; i < kSteps; ++i) {
+    const double x = -kHalfLength + (i + 0.5) * along / kSteps;
+    const double cx = x < 0.0 ? -kCentreX : kCentreX;
+    const double dx = x - cx, dz = height;
+    const double angle = std::atan2(dz, dx);
+    const double facet = 2.0 * std::numbers::pi / kSides;
+    const double local = angle - facet * (std::floor(angle / facet) + 0.5);  // from the facet's centre
+    const double apothem = kRoller * std::cos(0.5 * facet);
+    const double distance = std::hypot(dx, dz) * std::cos(local) - apothem;  // to the facet plane
+    reference += std::max(0.0, kRadius - distance) * along / kSteps;
+  }
+  EXPECT_NEAR(sum, reference, 1e-3 * reference);
 }
 
 }  // namespace
