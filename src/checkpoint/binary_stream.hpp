@@ -45,7 +45,7 @@ class BinaryWriter {
   void put(const std::vector<T>& v) {
     put<std::uint64_t>(v.size());
     if constexpr (std::is_arithmetic_v<T>) {
-      bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+      if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
     } else {
       for (const T& x : v) put(x);
     }
@@ -89,7 +89,8 @@ class BinaryReader {
     if constexpr (std::is_arithmetic_v<T>) {
       const auto n = length(sizeof(T));
       v.resize(n);
-      std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
+      const char* from = take(n * sizeof(T));
+      if (n > 0) std::memcpy(v.data(), from, n * sizeof(T));  // an empty vector's data() may be null
     } else {
       const auto n = length(1);
       v.resize(n);
