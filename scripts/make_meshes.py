@@ -11,7 +11,7 @@ meshes/bulk-box.stl  open-top container (machines/bulk-box): inside 120 x 120 mm
                      [-60, 60], floor top at z = 0, inner walls up to z = 150; walls and floor
                      10 mm thick. One closed (concave) solid: outer box minus the cavity, the rim
                      at z = 300 closing it. Each face is a 4 x 4 grid (the floor 8 x 8).
-meshes/bulk-plate.stl  pressing plate 118 x 118 x 10 mm, x, y in [-59, 59], z in [0, 10]
+meshes/bulk-plate.stl  pressing plate 218 x 218 x 10 mm, x, y in [-109, 109], z in [0, 10]
                      (bottom face, the pressing face, at z = 0), faces 8 x 8 / 8 x 1 grids.
 Run from anywhere: /usr/bin/python3 scripts/make_meshes.py
 """
@@ -116,7 +116,7 @@ def open_box(inner=120.0, height=150.0, wall=10.0, n=4):
     return tris
 
 
-def pressing_plate(size=118.0, thickness=10.0, n=8):
+def pressing_plate(size=218.0, thickness=10.0, n=8):
     """Plate with its bottom (pressing) face at z = 0, body above it."""
     return [tuple(p + np.array([0, 0, thickness]) for p in tri)
             for tri in plate(size, size, thickness, n)]
