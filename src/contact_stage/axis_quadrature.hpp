@@ -6,8 +6,26 @@
 // Stem pairs are integrated along both axes, each with half weight (a run along a's axis with
 // the feet on b, a run along b's axis with the feet on a), so the result does not depend on
 // which stem has the lower id and each stem's history is written from the profile along its
-// own axis. Feet past the partner segment's ends are left out (the chain's next segment takes
-// them); the capsule end caps take no part yet (README "Contact laws").
+// own axis. Feet past the partner segment's inner joint are left out (the chain's next segment
+// takes them); feet past a free stem end meet its capsule end cap ("cap points").
+//
+// Stem ends (README "Contact laws", contact/end_bearing.hpp). Let an end E of stem y lie within
+// reach of x, N the unit direction from x's axis to E and c = -u_out . N (1: y's end points
+// straight into x's side). Then
+// - x's cap points (those facing E) are loaded by y's end in series with x's transverse law:
+//   a blend of the stem-pair series law, share 1 - c^2, and x alone taking the overlap (the end,
+//   axially far stiffer, as good as rigid), share c^2; weight (sin^2 theta + c^2) / 2, theta the
+//   angle between the axes (x's view is the only one there, y's axis does not go on past E;
+//   a cap lying across x counts like any crossing, at half weight, and an end lying along x not
+//   at all: a stem's cut end does not reach past its length);
+// - y's own run (along its axis near E) has its weight and the deformation it writes scaled by
+//   1 - c^2 rho, rho = (overlap at E) / (deepest overlap of that run): an end pushed into a side
+//   is carried by the side's chord, not by a sliver of its own transverse law; c = 0 (a stem end
+//   lying across another) leaves both views at half weight, as for any crossing;
+// - end to end: the end-contact law, w(c_x) w(c_y) times the two ends' k_end in series, on the
+//   overlap of the two caps.
+// A segment on a mesh with a free end within R of the surface: the end-contact law on the cap's
+// overlap, w(c) k_end, and the transverse law's points of that run at weight 1 - w(c).
 //
 // Every quadrature point reads the plastic history of its own location: d_max interpolated
 // linearly between the history nodes of the stem (HistoryAt).
@@ -35,7 +53,17 @@ struct AxisPoint {
   HistoryAt hist_a;             // a's history at point_a
   HistoryAt hist_b;             // b's history at point_b (stem pairs; lo = -1 for a mesh)
   double s = 0.0;               // m along the run's own axis (history writes)
+  // Stem pairs: the share of the point where the partner is a stem end bearing axially (c^2
+  // above): the run's own stem takes the whole overlap there.
+  double rigid_partner = 0.0;
+  // Factor on the deformation the point writes into its stem's history (cap points:
+  // min(1, sin^2 theta + c^2), so a cap that carries nothing crushes nothing; else 1).
+  double history_share = 1.0;
+  // > 0: an end-contact point (N/m, w k_end): force end_stiffness * overlap (N, not per
+  // length), at no run (run = kNoRun), writing no history.
+  double end_stiffness = 0.0;
   std::uint8_t run = 0;         // index into AxisQuadrature::runs
+  static constexpr std::uint8_t kNoRun = 255;
 };
 
 /// The points of one integration direction, in increasing s along the run's own axis.
@@ -50,6 +78,9 @@ struct AxisRun {
   int lo_out_node = -1, hi_out_node = -1;
   double lo_out_overlap = 0.0, hi_out_overlap = 0.0;
   int first = 0, last = 0;            // points [first, last)
+  // Factor on the deformation the run writes into its stem's history (1 - c^2 rho or 1 - w at
+  // a stem end bearing axially, else 1; the points' weights carry it too).
+  double share = 1.0;
 };
 
 struct AxisQuadrature {

@@ -72,7 +72,9 @@ void write_run_history(const Model& model, const State& state, const AxisQuadrat
       d = (1.0 - u) * own[i - 1] + u * own[i];
     }
     // Every node inside the run, raising or not: the plastic-work ledger counts the contacts
-    // that load a location (PlasticWorkLedger).
+    // that load a location (PlasticWorkLedger). A run that shares a stem end's contact with
+    // its end-contact law writes its share of the deformation (axis_quadrature.hpp).
+    d *= run.share;
     const int station = run.segment * k + j;
     history.push_back({station, d, law.crack_deformation, static_cast<std::int16_t>(partner), 0});
   }
@@ -82,7 +84,7 @@ void write_run_history(const Model& model, const State& state, const AxisQuadrat
     if (station < 0) return;
     const double p_overlap = q.points[edge_point].overlap;
     const double share = p_overlap > 0.0 ? own[edge_point] / p_overlap : 1.0;
-    const double d = share * overlap;
+    const double d = share * overlap * run.share;
     // Interpolation support only: it never cracks a location the contact does not reach.
     if (d > state.d_max[station])
       history.push_back({station, d, std::numeric_limits<double>::infinity(),
@@ -102,6 +104,15 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
   std::array<double, AxisQuadrature::kMaxPoints> own;  // m, the run's own stem's deformation
   for (int i = 0; i < q.count; ++i) {
     const AxisPoint& p = q.points[i];
+    if (p.end_stiffness > 0.0) {
+      // A stem end bearing axially (contact/end_bearing.hpp): F = k delta, a point force.
+      point_force[i] = p.end_stiffness * p.overlap;
+      sums.force += point_force[i];
+      sums.stiffness += p.end_stiffness;
+      sums.energy += 0.5 * p.end_stiffness * p.overlap * p.overlap;
+      own[i] = 0.0;
+      continue;
+    }
     side_a.at(state, law_a, p.hist_a);
     double f = 0.0, k = 0.0, e = 0.0;  // N/m, N/m^2, J/m
     if (law_b == nullptr) {
@@ -117,21 +128,36 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
       // the series stiffness k_a k_b / (k_a + k_b).
       side_b.at(state, *law_b, p.hist_b);
       double d_a = 0.0;
+      const double rigid = p.rigid_partner;  // the partner is a stem end bearing axially
       if (split_in_zero_interval(side_a.zero_limit, side_b.zero_limit, p.overlap, d_a)) {
         // Both stems unloaded below where their forces start (crushed stems, mostly): no
         // force, no stiffness, no energy.
         own[i] = along_b ? p.overlap - d_a : d_a;
-        point_force[i] = 0.0;
-        continue;
+        if (rigid == 0.0) {
+          own[i] *= p.history_share;
+          point_force[i] = 0.0;
+          continue;
+        }
+      } else {
+        const SeriesSplit split =
+            split_overlap(*side_a.curves, side_a.branch, *side_b.curves, side_b.branch, p.overlap);
+        f = split.force;
+        const double ka = split.state1.slope, kb = split.state2.slope;
+        k = (ka > 0.0 && kb > 0.0) ? ka * kb / (ka + kb) : 0.0;
+        e = split.state1.energy + split.state2.energy;
+        own[i] = along_b ? split.d2 : split.d1;
       }
-      const SeriesSplit split =
-          split_overlap(*side_a.curves, side_a.branch, *side_b.curves, side_b.branch, p.overlap);
-      f = split.force;
-      const double ka = split.state1.slope, kb = split.state2.slope;
-      k = (ka > 0.0 && kb > 0.0) ? ka * kb / (ka + kb) : 0.0;
-      e = split.state1.energy + split.state2.energy;
-      own[i] = along_b ? split.d2 : split.d1;
+      if (rigid > 0.0) {
+        // Share c^2 of the point: the run's own stem takes the whole overlap (axis_quadrature.hpp).
+        const PointBranch& side = along_b ? side_b : side_a;
+        const PlasticCurveSet::State alone = side.curves->evaluate(p.overlap, side.branch);
+        f = (1.0 - rigid) * f + rigid * alone.force;
+        k = (1.0 - rigid) * k + rigid * alone.slope;
+        e = (1.0 - rigid) * e + rigid * alone.energy;
+        own[i] = (1.0 - rigid) * own[i] + rigid * p.overlap;
+      }
     }
+    own[i] *= p.history_share;
     point_force[i] = f * p.weight;
     sums.force += point_force[i];
     sums.stiffness += k * p.weight;
@@ -156,7 +182,10 @@ NormalSums point_law_force(const PointLaw& law, const AxisQuadrature& q,
   double deepest = q.deepest, weight_sum = 0.0;
   for (int i = 0; i < q.count; ++i) deepest = std::max(deepest, q.points[i].overlap);
   for (int i = 0; i < q.count; ++i) {
-    const double wgt = q.points[i].overlap * q.points[i].overlap * q.points[i].weight;
+    // End-contact points are the line laws' (the point laws act on the deepest overlap alone).
+    const double wgt = q.points[i].end_stiffness > 0.0
+                           ? 0.0
+                           : q.points[i].overlap * q.points[i].overlap * q.points[i].weight;
     point_force[i] = wgt;
     weight_sum += wgt;
   }

@@ -210,6 +210,9 @@ std::vector<double> ContactMatrix::max_contact_stiffness(const Model& model) con
             *pl.law);
         worst = std::max(worst, stiffness);
       }
+      // A free end's end-contact law (contact/end_bearing.hpp), wherever any law acts.
+      if (worst > 0.0 && model.segments.free_ends[seg] != 0)
+        worst = std::max(worst, model.segments.end_stiffness[seg]);
       k[seg] = worst;
     }
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The Model: everything that stepping never changes (style.md: model vs state).
 // Hot per-segment data are flat arrays indexed by segment id.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +23,10 @@ struct SegmentParams {
   std::vector<double> wall;          // m
   std::vector<int> stem;             // owning stem id; a stem's segments have consecutive ids
   std::vector<int> index_in_stem;    // 0 .. segments-1
+  // Free stem ends (capsule end caps that take part in contacts): bit 0 the end at s = 0 of
+  // the axis (the stem's first segment), bit 1 the end at s = l (its last).
+  std::vector<std::uint8_t> free_ends;
+  std::vector<double> end_stiffness; // N/m, the end-contact law's k_end (contact/end_bearing.hpp)
   std::size_t size() const { return mass.size(); }
 };
 

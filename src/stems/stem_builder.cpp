@@ -103,6 +103,10 @@ int append_stem(const StemGroupSpec& group, int group_index, int material_index,
     model.segments.wall.push_back(sec.wall);
     model.segments.stem.push_back(stem_id);
     model.segments.index_in_stem.push_back(i);
+    model.segments.free_ends.push_back(
+        static_cast<std::uint8_t>((i == 0 ? 1 : 0) | (i == n - 1 ? 2 : 0)));
+    model.segments.end_stiffness.push_back(
+        sec.end_bearing_stiffness(material.youngs_modulus));
     const Vec3 axis = q * Vec3::UnitX();
     state.position.push_back(joint_point + 0.5 * l * axis);
     state.orientation.push_back(q);

@@ -25,6 +25,12 @@ struct TubeSection {
   }
   /// J = 2 I, m^4 (polar)
   double polar_moment() const { return 2.0 * second_moment(); }
+  /// k_end = E A / D (N/m, E in Pa): the end-contact law's stiffness, the wall bearing axially
+  /// over the zone of one diameter D = 2 R that an end load spreads over (Saint-Venant) before
+  /// it is the tube's axial spring E A / l of the joints (contact/end_bearing.hpp).
+  double end_bearing_stiffness(double youngs_modulus) const {
+    return youngs_modulus * area() / (2.0 * outer_radius);
+  }
 };
 
 /// Mass (kg) of a hollow segment of length l: m = rho_wall A l.

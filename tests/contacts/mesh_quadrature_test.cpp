@@ -27,6 +27,8 @@ Model one_segment_model() {
   m.segments.wall = {0.5e-3};
   m.segments.stem = {0};
   m.segments.index_in_stem = {0};
+  m.segments.free_ends = {3};  // a one-segment stem: both ends free
+  m.segments.end_stiffness = {1e6};
   m.stems = {StemInfo{0, 1, 0, 0, 2.0 * kHalfLength, false}};
   return m;
 }
