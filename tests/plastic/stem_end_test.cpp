@@ -147,6 +147,28 @@ TEST_F(StemEnd, ForceIsContinuousAsTheEndTiltsFromEndOnToLyingAcross) {
   }
 }
 
+TEST_F(StemEnd, EndToEndIsTheTwoEndLawsInSeries) {
+  // Stem 1 on the line of stem 0, its start (-x end) reach - delta from stem 0's +x end: the
+  // two caps overlap by delta, end-on both (c = 1): F = k_end k_end / (2 k_end) delta.
+  const double reach = 2.0 * R_, Ri = R_ - scenario_.stems[0].wall_thickness.nominal();
+  const double k_end = 5.0e9 * kPi * (R_ * R_ - Ri * Ri) / (2.0 * R_);  // N/m, E A_wall / D
+  for (const double delta : {1e-6, 20e-6}) {
+    for (const int moved : {1, 0}) {  // the stem on the +x side has the higher id, or the lower
+      State state = built_.state;
+      const int fixed = 1 - moved;
+      const double z_moved = moved == 1 ? 0.02 : 0.0, z_fixed = fixed == 1 ? 0.02 : 0.0;
+      test::place_stem_rigidly(*built_.model, state, fixed, Quat::Identity(), Vec3(0, 0, -z_fixed));
+      test::place_stem_rigidly(*built_.model, state, moved, Quat::Identity(),
+                               Vec3(L_ + reach - delta, 0, -z_moved));
+      Simulation sim(built_.model, std::move(state));
+      const Vec3 f = test::stem_force(sim, moved);
+      EXPECT_NEAR(f.x() / (0.5 * k_end * delta), 1.0, 1e-9) << delta << " " << moved;
+      EXPECT_LT(std::abs(f.z()) + std::abs(f.y()), 1e-9 * f.x());
+      EXPECT_NEAR(test::stem_force(sim, fixed).x(), -f.x(), 1e-9 * f.x());
+    }
+  }
+}
+
 // --- Run: an end pushed into a held side by a load -----------------------------------------
 
 /// The side stem (0.05 m, 10 segments, clamped at 0.3 and 0.7 of its length) along x and a
