@@ -6,8 +6,8 @@
 # 0.0981 m/s^2: the stems weigh 100 times their true weight (gravity acts on the scaled mass),
 # the bed's weight is 0.86 kPa on the floor. A demonstration of the pipeline within a CI
 # budget, not a quasi-static test: at this mass scaling the settle does not reach its criterion
-# and the compression exceeds the quasi-static bound (both warn), and a few stems slip past the
-# plate (hit end-first: no end-cap contact yet; reported as stems_outside).
+# and the compression exceeds the quasi-static bound (both warn). No stem leaves the chamber
+# (stems_outside 0: stem ends bear on steel with the end-contact law, README "Contact laws").
 name: bulk-box
 machine: bulk-box.urdf
 motion:
@@ -44,7 +44,10 @@ bulk: {link: plate, area: 0.0484, height_at_zero: 0.035}
 simulation:
   time_step: auto
   mass_scaling: 1.0e4
-  history_stations: 8
+  # 32 nodes on the 25 mm segments (0.78 mm apart): the plastic work booked at the nodes then
+  # agrees with the work of the contact forces within 0.1 % (8 nodes, 3.1 mm apart, booked 8 %
+  # more than the forces did on the 2-3 mm crossing chords: energy balance 0.023).
+  history_stations: 32
   gravity: [0, 0, -0.0981]
   seed: 1
 output:

@@ -239,7 +239,8 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
   const auto run_index = static_cast<std::uint8_t>(q.run_count++);
   // Quadrature piece by piece (a cap point and an on-segment point differ in weight and law:
   // no quadrature piece straddles the boundary, so the integral stays continuous as it moves).
-  std::sort(spans.begin(), spans.begin() + span_count);
+  for (int i = 1; i < span_count; ++i)  // insertion sort of at most three spans
+    for (int j = i; j > 0 && spans[j].first < spans[j - 1].first; --j) std::swap(spans[j], spans[j - 1]);
   auto emit = [&](double s, double weight) {
     if (q.count >= AxisQuadrature::kMaxPoints) return;
     const Vec3 p = X.start + s * X.direction;

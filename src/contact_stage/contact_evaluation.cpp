@@ -219,20 +219,29 @@ ContactLaws link_laws(const Model& model, const ContactMatrix& matrix, int a, in
 }
 
 void apply_history(const std::vector<HistoryCandidate>& history, State& state) {
-  apply_history(history, state, 0, static_cast<int>(state.d_max.size()));
+  std::vector<std::uint8_t> reached;
+  apply_history({&history}, state, 0, static_cast<int>(state.d_max.size()), reached);
 }
 
-void apply_history(const std::vector<HistoryCandidate>& history, State& state, int first_station,
-                   int last_station) {
-  for (const HistoryCandidate& h : history) {
-    if (h.station < first_station || h.station >= last_station) continue;
-    double& d_max = state.d_max[h.station];
-    std::int16_t& partner = state.d_max_partner[h.station];
-    if (h.deformation > d_max || (h.deformation == d_max && h.deformation > 0.0 && h.partner < partner)) {
-      d_max = h.deformation;
-      partner = h.partner;
+void apply_history(const std::vector<const std::vector<HistoryCandidate>*>& lists, State& state,
+                   int first_station, int last_station, std::vector<std::uint8_t>& reached) {
+  reached.resize(state.d_max.size());
+  std::fill(reached.begin() + first_station, reached.begin() + last_station, 0);
+  for (const auto* list : lists)
+    for (const HistoryCandidate& h : *list)
+      if (!h.support && h.station >= first_station && h.station < last_station) reached[h.station] = 1;
+  for (const auto* list : lists) {
+    for (const HistoryCandidate& h : *list) {
+      if (h.station < first_station || h.station >= last_station) continue;
+      if (h.support && reached[h.station]) continue;
+      double& d_max = state.d_max[h.station];
+      std::int16_t& partner = state.d_max_partner[h.station];
+      if (h.deformation > d_max || (h.deformation == d_max && h.deformation > 0.0 && h.partner < partner)) {
+        d_max = h.deformation;
+        partner = h.partner;
+      }
+      if (h.deformation > h.crack_deformation) state.damaged[h.station] = 1;
     }
-    if (h.deformation > h.crack_deformation) state.damaged[h.station] = 1;
   }
 }
 

@@ -68,11 +68,16 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
 
 /// Raises d_max (and its partner) and the damage flag of each station with the candidates.
 /// The result does not depend on the order of the candidates (largest deformation wins, ties
-/// go to the smaller partner index), so per-thread buffers can be applied in any order.
+/// go to the smaller partner index), so per-thread buffers can be applied in any order. A
+/// support candidate (the continuation of a run's profile past its end) raises only a station
+/// that no contact's own run reaches this step: where one does (a run cut at a joint, the
+/// neighbour segment's run goes on), that run's own value is the location's deformation, and
+/// the plastic-work ledger books the same value (PlasticWorkLedger).
 void apply_history(const std::vector<HistoryCandidate>& history, State& state);
-/// The same for the stations in [first_station, last_station) only (threads taking disjoint
-/// ranges of stations give the result of one call over all).
-void apply_history(const std::vector<HistoryCandidate>& history, State& state, int first_station,
-                   int last_station);
+/// The same over several candidate lists, for the stations in [first_station, last_station)
+/// only (threads taking disjoint ranges of stations give the result of one call over all).
+/// `reached` is scratch (sized to the stations by the call; only the range is written).
+void apply_history(const std::vector<const std::vector<HistoryCandidate>*>& lists, State& state,
+                   int first_station, int last_station, std::vector<std::uint8_t>& reached);
 
 }  // namespace stemsim

@@ -97,6 +97,7 @@ class DemContactStage final : public ContactStage {
   std::vector<ContactPower> block_power_;
   std::vector<ThreadBuffer<std::vector<HistoryCandidate>>> history_by_thread_;  // this step's candidates
   std::vector<int> seg_offsets_, seg_entries_;  // per segment: 2 * contact + side
+  std::vector<std::uint8_t> reached_;  // per station: an own run's candidate this step (apply_history)
   double absorbed_elastic_work_ = 0.0;  // J, work absorbed by elastic normal forces
   double stored_elastic_energy_ = 0.0;  // J, now
   double initial_elastic_energy_ = 0.0;  // J, at the first compute (the initial state)
@@ -445,20 +446,18 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
 }
 
 void DemContactStage::update_history(const Model& model, State& state) {
-  if (matrix_) {
-    std::vector<const std::vector<HistoryCandidate>*> lists;
-    for (const auto& history : history_by_thread_) lists.push_back(&history.items);
-    plastic_work_.add_step(model, *matrix_, state, lists);  // before the history is raised
-  }
+  std::vector<const std::vector<HistoryCandidate>*> lists;
+  for (const auto& history : history_by_thread_) lists.push_back(&history.items);
+  if (matrix_) plastic_work_.add_step(model, *matrix_, state, lists);  // before the history is raised
   // Each thread raises the stations of its own range, reading every thread's candidates.
   std::size_t candidates = 0;
   for (const auto& history : history_by_thread_) candidates += history.items.size();
   const auto stations = static_cast<long>(state.d_max.size());
   const int threads = candidates >= static_cast<std::size_t>(kParallelMinItems) ? omp_get_max_threads() : 1;
+  reached_.resize(state.d_max.size());
   parallel_region(threads, [&] {
     const auto [first, last] = thread_block(stations, omp_get_num_threads(), omp_get_thread_num());
-    for (const auto& history : history_by_thread_)
-      apply_history(history.items, state, static_cast<int>(first), static_cast<int>(last));
+    apply_history(lists, state, static_cast<int>(first), static_cast<int>(last), reached_);
   });
 }
 

@@ -169,6 +169,59 @@ TEST_F(StemEnd, EndToEndIsTheTwoEndLawsInSeries) {
   }
 }
 
+TEST_F(StemEnd, PlasticWorkOfAnEndDrivenIntoASideOverAJointIsTheChordIntegral) {
+  // The end driven at 0.05 m/s straight into the side over the joint between its segments 4
+  // and 5 (the side held in place, both kinematic), to 0.3 mm: the plastic work booked from the
+  // law's curves equals the integral of W(d) = virgin work - stored energy over the final chord.
+  // (A run cut at a joint continues into the neighbour's first node; that continuation must not
+  // raise the node above what the neighbour's own run gives, or the work there goes unbooked:
+  // 53 % of the integral was booked before.)
+  const double reach = 2.0 * R_, target = 0.3e-3, speed = 0.05;  // m, m, m/s
+  State state = built_.state;
+  const Quat turn(Eigen::AngleAxisd(0.5 * kPi, Vec3::UnitY()));
+  const Vec3 end_point = turn * Vec3(0.5 * L_, 0, 0.02);
+  test::place_stem_rigidly(*built_.model, state, 1, turn, Vec3(0.0, 0, reach + 1e-6) - end_point);
+  {
+    const StemInfo& moving = built_.model->stems[1];  // moving from the start (its energy is supplied)
+    for (int i = moving.first_segment; i < moving.first_segment + moving.segment_count; ++i)
+      state.velocity[i] = Vec3(0, 0, -speed);
+  }
+  Simulation sim(built_.model, std::move(state));
+  const StemInfo& side = sim.model().stems[0];
+  const StemInfo& end = sim.model().stems[1];
+  const int last = end.first_segment + end.segment_count - 1;
+  double depth = 0.0;
+  while (depth < target) {
+    State& st = const_cast<State&>(sim.state());  // kinematic: velocities imposed every step
+    for (const StemInfo* info : {&side, &end}) {
+      for (int i = info->first_segment; i < info->first_segment + info->segment_count; ++i) {
+        st.velocity[i] = info == &end ? Vec3(0, 0, -speed) : Vec3::Zero();
+        st.angular_momentum[i].setZero();
+        st.angular_velocity[i].setZero();
+        if (info == &side) {
+          st.position[i] = built_.state.position[i];
+          st.orientation[i] = built_.state.orientation[i];
+        }
+      }
+    }
+    sim.step();
+    const Vec3 e = sim.state().position[last] +
+                   sim.state().orientation[last] * Vec3(sim.model().segments.half_length[last], 0, 0);
+    depth = reach - e.z();
+  }
+  const double h = reach - depth, half = std::sqrt(reach * reach - h * h);
+  double integral = 0.0;
+  const int n = 20000;  // midpoint rule
+  for (int i = 0; i < n; ++i) {
+    const double t = -half + (i + 0.5) * 2.0 * half / n;
+    integral += law_->curves(false).plastic_work(reach - std::sqrt(h * h + t * t)) * 2.0 * half / n;
+  }
+  std::printf("[measured] end driven 0.3 mm into a side over a joint: plastic work %.5g J from the "
+              "curves, %.5g J from the forces, chord integral %.5g J\n",
+              sim.plastic_work(), sim.plastic_work_from_forces(), integral);
+  EXPECT_NEAR(sim.plastic_work() / integral, 1.0, 0.02);
+}
+
 // --- Run: an end pushed into a held side by a load -----------------------------------------
 
 /// The side stem (0.05 m, 10 segments, clamped at 0.3 and 0.7 of its length) along x and a

@@ -1,9 +1,11 @@
 // sim/contact_evaluation.hpp apply_history: the largest candidate of a station wins (ties to
 // the smaller partner), damage when past the crack deformation, in any order and also when
-// threads apply disjoint ranges of stations.
+// threads apply disjoint ranges of stations; a support value only where no run reaches.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <random>
 
 #include "contact_stage/contact_evaluation.hpp"
@@ -37,8 +39,9 @@ TEST(HistoryApply, RangesAndOrderGiveTheResultOfOnePass) {
   std::vector<HistoryCandidate> shuffled = history;
   std::shuffle(shuffled.begin(), shuffled.end(), rng);
   State ranges = stations_state(kStations);
+  std::vector<std::uint8_t> reached;
   for (const auto& [first, last] : {std::pair{0, 97}, std::pair{97, 98}, std::pair{98, kStations}})
-    apply_history(shuffled, ranges, first, last);
+    apply_history({&shuffled}, ranges, first, last, reached);
 
   EXPECT_EQ(ranges.d_max, whole.d_max);
   EXPECT_EQ(ranges.d_max_partner, whole.d_max_partner);
@@ -53,6 +56,24 @@ TEST(HistoryApply, RangesAndOrderGiveTheResultOfOnePass) {
   }
   EXPECT_EQ(whole.d_max[kStations - 1], 5e-4);
   EXPECT_EQ(whole.d_max_partner[kStations - 1], 1);
+}
+
+TEST(HistoryApply, ASupportValueRaisesOnlyAStationNoRunReaches) {
+  // Station 0: a run's own value 2e-4 and a larger support value 3e-4 (the linear continuation
+  // of a neighbouring run past a joint): the run's value is the location's. Station 1: only a
+  // support value: it raises. Station 2: a support value below d_max: nothing. The support
+  // value never cracks (its crack deformation is infinite).
+  State s = stations_state(3);
+  s.d_max[2] = 1e-4;
+  const double never = std::numeric_limits<double>::infinity();
+  const std::vector<HistoryCandidate> first_list{{0, 3e-4, never, 2, 1}, {1, 5e-5, never, 2, 1}};
+  const std::vector<HistoryCandidate> second_list{{0, 2e-4, 8e-4, 2, 0}, {2, 5e-5, never, 2, 1}};
+  std::vector<std::uint8_t> reached;
+  apply_history({&first_list, &second_list}, s, 0, 3, reached);
+  EXPECT_EQ(s.d_max[0], 2e-4);
+  EXPECT_EQ(s.d_max[1], 5e-5);
+  EXPECT_EQ(s.d_max[2], 1e-4);
+  EXPECT_EQ(s.damaged[0] + s.damaged[1] + s.damaged[2], 0);
 }
 
 }  // namespace
