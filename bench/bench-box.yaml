@@ -1,6 +1,7 @@
 # Benchmark bed (bench/README.md): 2000 wheat stems of 10 segments (20,000 segments), random
 # orientations, filled into the bench box, settled under gravity and pressed by the top plate.
-# Heavy mass scaling (time step 2.2e-4 s), a fast plate and a short settle: the bed is a
+# Mass scaling 1e4 (time step 2.2e-5 s; 1e6 until session 8, whose 35 kg segments went through
+# the floor), a fast plate and a short settle: the bed is a
 # workload, not an experiment (bench/README.md); they change no cost per step.
 name: bench-box
 machine: ../machines/bench-box/bench-box.urdf
@@ -32,7 +33,7 @@ stems:
 simulation:
   duration: 0.1               # s: the benchmark runs ~0.06 s; the plate's travel (URDF limit -0.2 m) allows 0.13 s
   time_step: auto
-  mass_scaling: 1.0e6
+  mass_scaling: 1.0e4
   gravity: [0, 0, -9.81]
   global_damping: 5
   seed: 7

@@ -33,7 +33,7 @@ constexpr int kRatioRounds = 3;
 
 struct Options {
   int stems = 0;      // 0 = as in bench-box.yaml (2000)
-  long settle = 240;  // steps before timing (gravity + plate)
+  long settle = 2400;  // steps before timing (gravity + plate; 0.053 s at mass scaling 1e4)
   long steps = 40;    // timed steps per thread count (~15 pair-list rebuilds)
   int repeats = 5;    // passes of the frozen-configuration narrowphase timings
 };
