@@ -12,6 +12,8 @@ namespace stemsim::test {
 struct BulkBed {
   int count = 12;
   double length = 0.07;          // m
+  double diameter = 0.0035;      // m, outer
+  double wall = 0.0005;          // m
   int segments = 4;
   double mass_scaling = 1.0e4;
   double fill_top = 0.03;        // m, top of the fill region
@@ -45,8 +47,8 @@ stems:
   - material: wheat
     count: {}
     length: {}
-    outer_diameter: 0.0035
-    wall_thickness: 0.0005
+    outer_diameter: {}
+    wall_thickness: {}
     segments: {}
     placement:
       type: fill
@@ -62,7 +64,7 @@ stems:
   vtk: false
 {})",
                      source_path("machines/bulk-box/bulk-box.urdf").string(), b.velocity, press,
-                     press, b.count, b.length, b.segments, b.fill_top, b.orientation,
+                     press, b.count, b.length, b.diameter, b.wall, b.segments, b.fill_top, b.orientation,
                      b.phases.empty() ? "" : "phases:\n" + b.phases, b.bulk, b.mass_scaling,
                      (b.phases.empty() ? "  duration: 0.01\n" : "") + b.simulation_extra,
                      b.every, b.output_extra);
