@@ -18,13 +18,6 @@
 namespace stemsim::test {
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-  return out;
-}
-
 TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
   TempDir dir("bulk-columns");
   BulkBed b;
@@ -48,7 +41,7 @@ TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
   std::ifstream csv(dir / "out" / "sensors.csv");
   std::string line;
   ASSERT_TRUE(std::getline(csv, line));
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = csv_cells(line);
   auto col = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
     EXPECT_NE(it, header.end()) << name;
@@ -61,7 +54,7 @@ TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
   int rows = 0;
   double peak = 0.0, last_density = 0.0;
   while (std::getline(csv, line)) {
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = csv_cells(line);
     const double q = std::stod(cells[position]);
     const double expected = mass / (area * (h0 - (-q)));
     EXPECT_NEAR(std::stod(cells[density]), expected, 1e-12 * expected) << line;

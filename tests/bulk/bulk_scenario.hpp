@@ -3,7 +3,9 @@
 // (machines/bulk-box), laws and machine named by absolute paths, settings given here.
 #include <fmt/format.h>
 
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "repo_paths.hpp"
 
@@ -25,6 +27,14 @@ struct BulkBed {
   double every = 0.001;          // s
   std::string output_extra;      // more `output:` lines
 };
+
+/// The comma-separated cells of one CSV line.
+inline std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+  return out;
+}
 
 inline std::string bulk_scenario(const BulkBed& b) {
   const std::string press = source_path("machines/plate-press").string();

@@ -21,13 +21,6 @@
 namespace stemsim::test {
 namespace {
 
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-  return out;
-}
-
 int column(const std::vector<std::string>& header, const std::string& name) {
   const auto it = std::find(header.begin(), header.end(), name);
   return it == header.end() ? -1 : static_cast<int>(it - header.begin());
@@ -53,11 +46,11 @@ TEST(ThinStrawBed, PressedPastAHundredTimesItsFirstContactForceNothingCrossesThe
   std::ifstream csv(dir / "out" / "sensors.csv");
   std::string line;
   ASSERT_TRUE(std::getline(csv, line));
-  const int fz = column(cells(line), "plate.fz");
+  const int fz = column(csv_cells(line), "plate.fz");
   ASSERT_GE(fz, 0);
   double first = 0.0, largest = 0.0;
   while (std::getline(csv, line)) {
-    const double f = std::stod(cells(line).at(fz));
+    const double f = std::stod(csv_cells(line).at(fz));
     if (first == 0.0 && f > 0.0) first = f;
     largest = std::max(largest, f);
   }
@@ -66,12 +59,12 @@ TEST(ThinStrawBed, PressedPastAHundredTimesItsFirstContactForceNothingCrossesThe
   // The deepest contact deformation any history node recorded, per stem radius.
   std::ifstream stems(dir / "out" / "stems.csv");
   ASSERT_TRUE(std::getline(stems, line));
-  const int d_max = column(cells(line), "d_max");
+  const int d_max = column(csv_cells(line), "d_max");
   ASSERT_GE(d_max, 0);
-  const std::vector<std::string> header = cells(line);
+  const std::vector<std::string> header = csv_cells(line);
   double deepest = 0.0, farthest = 0.0, lowest = 1.0;  // m
   while (std::getline(stems, line)) {
-    const std::vector<std::string> c = cells(line);
+    const std::vector<std::string> c = csv_cells(line);
     deepest = std::max(deepest, std::stod(c.at(d_max)));
     for (const char* key : {"x0", "y0", "x1", "y1"})
       farthest = std::max(farthest, std::abs(std::stod(c.at(column(header, key)))));

@@ -61,11 +61,15 @@ output:
 
 }  // namespace
 
+void write_flat_plate_rig(const std::filesystem::path& dir, double size, int nx, int ny) {
+  write_plate_obj(dir / "plate.obj", size, nx, ny);
+  write_text(dir / "flat-plate.urdf", kUrdf);
+}
+
 PlateContact plate_contact(const std::string& law, int nx, int ny, const Vec3& centre,
                            const Vec3& direction) {
   TempDir dir("plate");
-  write_plate_obj(dir / "plate.obj", kPlateSize, nx, ny);
-  write_text(dir / "flat-plate.urdf", kUrdf);
+  write_flat_plate_rig(dir.path(), kPlateSize, nx, ny);
   const Vec3 start = centre - 0.5 * kStemLength * direction;
   write_text(dir / "scenario.yaml", scenario_yaml(law, start, direction));
   const Scenario sc = read_scenario(dir / "scenario.yaml");

@@ -2,6 +2,7 @@
 // A flat plate (OBJ grid in the plane z = 0, normal +z) on a held prismatic joint, so it is a
 // load cell, with one single-segment wheat stem posed on it: the static contact force at t = 0
 // for a given contact law and plate resolution (physics.md §2 "Contact geometry").
+#include <filesystem>
 #include <string>
 
 #include "core/vec.hpp"
@@ -24,6 +25,10 @@ struct PlateContact {
   Vec3 on_plate = Vec3::Zero();  // N, load cell of the plate (force the stem exerts on it)
   Vec3 on_stem = Vec3::Zero();   // N, state.force of the stem segment
 };
+
+/// Writes `plate.obj` (an nx x ny grid of side `size`, m, centred at the origin, normal +z) and
+/// `flat-plate.urdf` (that plate on the held prismatic joint `plate_mount`) into `dir`.
+void write_flat_plate_rig(const std::filesystem::path& dir, double size, int nx, int ny);
 
 /// Stem axis centre `centre` (m, world = plate frame), unit `direction`; the plate is an
 /// nx x ny grid of 2 nx ny triangles centred at the origin.

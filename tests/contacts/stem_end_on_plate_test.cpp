@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -57,19 +56,7 @@ TEST(StemEndOnPlate, AStemStandingOnItsEndUnderALoadCompressesInSeriesAndStaysOn
   // 4 segments standing on a held plate, 20 N on the top end: at rest the lower end sinks
   // F / k_end (the top end is free; the joints carry F axially).
   test::TempDir dir("end-on-plate");
-  test::write_plate_obj(dir / "plate.obj", 0.1, 2, 2);
-  {
-    std::ofstream(dir / "flat-plate.urdf") << R"(<?xml version="1.0"?>
-<robot name="flat-plate">
-  <link name="frame"/>
-  <link name="plate"><collision><geometry><mesh filename="plate.obj"/></geometry></collision></link>
-  <joint name="plate_mount" type="prismatic">
-    <parent link="frame"/><child link="plate"/><axis xyz="0 0 1"/>
-    <limit lower="-1" upper="1" effort="1" velocity="1"/>
-  </joint>
-</robot>
-)";
-  }
+  test::write_flat_plate_rig(dir.path(), 0.1, 2, 2);
   const double load = 20.0;  // N, below the 27 N Euler load of this free-top column
   const auto file = dir.write("stand.yaml", fmt::format(R"(name: stand
 machine: flat-plate.urdf
