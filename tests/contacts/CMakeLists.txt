@@ -15,7 +15,8 @@ add_executable(contact_sim_tests
   energy_balance_test.cpp
   mimic_joint_test.cpp
   static_friction_test.cpp
-  stem_end_on_plate_test.cpp)
+  stem_end_on_plate_test.cpp
+  curved_part_test.cpp)
 target_link_libraries(contact_sim_tests PRIVATE stemsim_app stemsim_test_support GTest::gtest_main)
 target_compile_definitions(contact_sim_tests PRIVATE
   CONTACT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
