@@ -1,6 +1,8 @@
 // Curved machine parts (physics.md §2 "Contact geometry", "Plasticity"): a faceted cylinder
-// pressed across a held straw and a straw held on a faceted roller that slides along its axis,
-// stepped through time with the real Simulation (scenario + URDF + OBJ written here).
+// pressed across a held straw, a straw held on a faceted roller that slides along its axis,
+// and one lying along a roller that turns, stepped through time with the real Simulation
+// (scenario + URDF + OBJ written here; the part is the load cell of a prismatic or revolute
+// joint driven by a `ramp` profile, held with Simulation::set_motions_running(false)).
 //
 // Reference (computed here, not by the contact code): along the actual axis of every straw
 // segment (positions and orientations read from the state, so any deflection of the straw is
@@ -10,7 +12,9 @@
 // cross-section is the regular polygon of the OBJ written here, so the distance is the 2D
 // distance to the nearest polygon edge (a face, or its end vertex: the ridge between two
 // facets). The point force pushes the straw along the line from that closest point to the axis
-// point; the part's load cell feels the opposite.
+// point; the part's load cell feels the opposite. The facets are not negligible: the sagitta
+// R (1 - cos(pi / 256)) is 0.15 / 0.38 / 1.5 um for R 2 / 5 / 20 mm, 7.5 % of a 20 um overlap
+// on the 20 mm cylinder, so the analytic circle would not do as a reference.
 //
 // The virgin curves: the shipped machines/plate-press/wheat-steel.yaml law (yields at
 // f_y = 600 N/m, d ~ 67 um; its values taken from the law built from that file, as the plastic
@@ -33,6 +37,8 @@
 #include <vector>
 
 #include "contact/plastic_law.hpp"
+#include "geometry/triangle_mesh.hpp"
+#include "model/machine_model.hpp"
 #include "scenario/scenario_reader.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/simulation.hpp"
@@ -221,6 +227,22 @@ output:
     const MaterialSpec& m = scenario_.materials.at("wheat");
     law_ = std::make_unique<PlasticLaw>(m.contact.at("steel"),
                                         StemSection{2.0 * kStrawRadius, kWall}, m);
+    // The mesh the solver loaded is the polygon the reference uses: every side vertex lies on
+    // a vertex of `facets` (link frame = world frame at joint position 0), to the float
+    // precision the mesh loader keeps (measured 5.8e-8 R; a polygon turned the wrong way would
+    // be off by up to half a facet, 1.2e-2 R).
+    const auto& machine = *built.model->machine;
+    const TriangleMesh& mesh = *machine.link_mesh.at(machine.moving_links.at(0));
+    EXPECT_EQ(mesh.triangle_count(), 2 * spec.facets.sides * (spec.rings + 1));
+    double off = 0.0;
+    for (const Vec3& v : mesh.vertices()) {
+      const Eigen::Vector2d p(v.x(), v.z());
+      if (p.norm() < 0.5 * spec.facets.radius) continue;  // a cap's centre
+      const double step = 2.0 * kPi / spec.facets.sides;
+      const int j = static_cast<int>(std::lround((std::atan2(p.y(), p.x()) - spec.facets.psi0) / step));
+      off = std::max(off, (p - spec.facets.vertex(j)).norm());
+    }
+    EXPECT_LT(off, 1e-6 * spec.facets.radius) << "the OBJ is not the reference's polygon";
     start_position_ = built.state.position;
     start_orientation_ = built.state.orientation;
     sim_ = std::make_unique<Simulation>(built.model, std::move(built.state));
