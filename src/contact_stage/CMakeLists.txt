@@ -1,7 +1,8 @@
 # The contact stage of a step (physics.md §2-4): exact contact geometry and line quadrature along
 # segment axes, the material-pair matrix, and the evaluation of the laws and friction into forces.
 add_library(stemsim_contact_stage STATIC
-  axis_quadrature.cpp
+  stem_pair_quadrature.cpp
+  mesh_quadrature.cpp
   contact_evaluation.cpp
   contact_matrix.cpp
   contact_setup.cpp

@@ -1,5 +1,6 @@
 #pragma once
-// Line integration of a contact along segment axes (physics.md §2 "Contact geometry"): the
+// Line integration of a contact along segment axes (stem_pair_quadrature.cpp, mesh_quadrature.cpp;
+// their shared pieces in axis_pieces.hpp) (physics.md §2 "Contact geometry"): the
 // deformation d(s) varies along the axis; the contact force is the integral of f(d(s)) over
 // the part of the axis in contact.
 //
