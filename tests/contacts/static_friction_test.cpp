@@ -4,7 +4,9 @@
 // The tilt is the gravity vector's: g (sin a, 0, -cos a) on the flat bottom plate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -14,6 +16,8 @@
 #include "scenario/scenario_reader.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/simulation.hpp"
+#include "plate_rig.hpp"
+#include "temp_dir.hpp"
 #include "test_support.hpp"
 
 namespace stemsim::test {
@@ -63,6 +67,80 @@ TEST(StaticFriction, StrawOnAPlateTiltedBelowItsFrictionAngleStaysPut) {
     run_until(sim, settle + watch);
     EXPECT_LT(std::abs(stem_x(sim) - x0), 1e-6) << "moved " << stem_x(sim) - x0 << " m";
   }
+}
+
+/// Largest move (m) of any segment centre of a pile of five 20 mm straws along the slope of a held
+/// flat plate tilted 8 deg, between `settle` and `settle + watch` (s): three side by side on the
+/// plate, two in their grooves on top (each resting on two below). Steel friction 0.27, straw
+/// on straw `mu_straw`; mass scaling 100.
+double pile_move(double mu_straw, double settle, double watch) {
+  TempDir dir("repose");
+  write_flat_plate_rig(dir.path(), 0.1, 2, 2);
+  const double R = 1.75e-3, a = 8.0 * std::numbers::pi / 180.0;
+  std::string stems;
+  auto straw = [&](double y, double z) {
+    stems += fmt::format(R"(  - material: wheat
+    count: 1
+    length: 0.02
+    outer_diameter: 0.0035
+    wall_thickness: 0.0005
+    segments: 4
+    placement: {{type: line, start: [-0.01, {:.17g}, {:.17g}], direction: [1, 0, 0]}}
+)", y, z);
+  };
+  for (const double y : {-2.0 * R, 0.0, 2.0 * R}) straw(y, R);
+  for (const double y : {-R, R}) straw(y, R + std::sqrt(3.0) * R);
+  const auto file = dir.write("pile.yaml", fmt::format(R"(name: repose
+machine: flat-plate.urdf
+motion:
+  - joint: plate_mount
+    profile: {{type: hold}}
+materials:
+  wheat:
+    wall_density: 1500
+    youngs_modulus: 5.0e9
+    shear_modulus: 4.0e8
+    joint_damping: 0.05
+    contact:
+      steel: {{params: {}}}
+      wheat: {{params: {}}}
+    friction: {{steel: 0.27, wheat: {}}}
+stems:
+{}simulation:
+  duration: 1.0
+  time_step: auto
+  mass_scaling: 100
+  gravity: [{:.17g}, 0, {:.17g}]
+output:
+  vtk: false
+)", source_path("machines/plate-press/wheat-steel.yaml").string(),
+      source_path("machines/plate-press/wheat-wheat.yaml").string(), mu_straw, stems,
+      kG * std::sin(a), -kG * std::cos(a)));
+  const Scenario sc = read_scenario(file, {});
+  BuiltScenario built = build_scenario(sc);
+  Simulation sim(built.model, std::move(built.state));
+  run_until(sim, settle);
+  const std::vector<Vec3> before = sim.state().position;
+  run_until(sim, settle + watch);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    worst = std::max(worst, (sim.state().position[i] - before[i]).norm());
+  return worst;
+}
+
+TEST(StaticFriction, APileOfStemsOnAPlateTiltedBelowItsAngleOfReposeStaysPut) {
+  // Cylinders piled two on three roll apart unless friction at the cylinder contacts and on the
+  // ground reaches 2 - sqrt(3) = 0.268 (the bottom ones roll outwards: rolling is held by
+  // friction torques alone). Steel 0.27 and straw on straw 0.35: the pile (of 20 mm straws)
+  // holds on the 8 deg slope (below the friction angles, 15.1 and 19.3 deg), no centre moving
+  // 1 um in 0.03 s; straw on straw 0.2: the same pile spreads (more than 20 um in 0.03 s).
+  // 5 ms and 0.1 / 2 um under the sanitizers.
+  const double settle = kSanitized ? 0.002 : 0.01, watch = kSanitized ? 0.005 : 0.03;
+  const double held = pile_move(0.35, settle, watch), spread = pile_move(0.2, settle, watch);
+  std::printf("[measured] 5-straw pile on a plate tilted 8 deg: largest move in %g s %.3g um "
+              "(straw mu 0.35), %.3g um (straw mu 0.2)\n", watch, 1e6 * held, 1e6 * spread);
+  EXPECT_LT(held, kSanitized ? 1e-7 : 1e-6);
+  EXPECT_GT(spread, kSanitized ? 2e-6 : 20e-6);
 }
 
 TEST(StaticFriction, WernerHaffFrictionCreepsWhereTheSpringHolds) {
