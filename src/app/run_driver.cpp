@@ -208,12 +208,14 @@ void RunDriver::write_checkpoint() {
     const fs::path dir = options_.out_dir / "checkpoints";
     fs::create_directories(dir);
     const fs::path file = dir / fmt::format("checkpoint-{:06d}.ckpt", checkpoints_written_);
-    stemsim::write_checkpoint(file, c);
-    last_checkpoint_step_ = sim_->state().step;
-    // The summary of the run so far, marked incomplete (a sweep does not take it as finished).
+    // The summary of the run so far, marked incomplete (a sweep does not take it as finished),
+    // written before the checkpoint file: once a checkpoint exists, so does a summary of its
+    // step (a run killed between the two leaves the previous checkpoint and a newer summary).
     nlohmann::json doc = summary_document(wall_seconds());
     doc["complete"] = false;
     write_summary(options_.out_dir / "summary.json", doc);
+    stemsim::write_checkpoint(file, c);
+    last_checkpoint_step_ = sim_->state().step;
     if (!options_.quiet)
       fmt::print("checkpoint: {} (t = {:.6g} s, step {})\n", file.string(), sim_->state().time,
                  sim_->state().step);

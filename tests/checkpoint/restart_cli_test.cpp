@@ -107,13 +107,17 @@ class Restart : public ::testing::Test {
     }
     return pid;
   }
-  /// Waits (polling; no timing is asserted) until `file` exists or the process ended.
+  /// Waits (polling; no timing is asserted) until `file` exists or the process ended; gives up
+  /// after 10 minutes, far beyond any run here. Polled every millisecond so that a caller who
+  /// kills the run as soon as the file appears hits it right after it was written (where a
+  /// run that writes another output after `file` would still be missing it).
   static bool wait_for(const fs::path& file, pid_t pid) {
-    for (int i = 0; i < 60000; ++i) {  // at most ~10 min, far beyond any run here
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
+    while (std::chrono::steady_clock::now() < deadline) {
       if (fs::exists(file)) return true;
       int status = 0;
       if (::waitpid(pid, &status, WNOHANG) == pid) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     return false;
   }
