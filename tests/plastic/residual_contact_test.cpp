@@ -26,6 +26,8 @@ class ResidualContact : public ::testing::Test {
     double peak_gap_reduction = 0.0;  // m
     double contact_end_gap_reduction = -1.0;  // m, first sample with plate force 0
     double residual_gap = -1.0;  // m, unloading branch extrapolated to 0 (UnloadingZero)
+    double peak_force = 0.0;          // N, on the plate
+    double reversal_force_drop = -1.0;  // N, peak less the force of the first opening step
   };
 
   static const Crushed& crushed() {
@@ -36,8 +38,13 @@ class ResidualContact : public ::testing::Test {
       std::vector<std::string> overrides = {
           "materials.wheat.contact.steel.loading.curve.k_d=5.0e7",
           "materials.wheat.contact.wheat.loading.curve.k_d=5.0e7"};
-      // Sanitized build: 1000x the mass scaling, 32x the time step (less quasi-static).
-      if (test::kSanitized) overrides.push_back("simulation.mass_scaling=1.0e5");
+      // Sanitized build: 10x the mass scaling, 3.2x the time step. How quasi-static the
+      // stroke is depends on v sqrt(mass scaling) alone (the dashpot c = 2 zeta sqrt(k_t m),
+      // the stem's period ~ sqrt(m)), so fewer steps cost the same factor in quasi-staticity:
+      // at 1e5 (32x fewer steps) the dashpot took 14 of the 31 N at the reversal and the
+      // unloading force stood 50 % below the elastic branch; 1e5 with the stroke 31.6x
+      // slower gives the Release figures to the last digit.
+      if (test::kSanitized) overrides.push_back("simulation.mass_scaling=1.0e3");
       r.scenario = test::load_scenario("tests/plastic/data/crush-two-stems.yaml", overrides);
       r.built = build_scenario(r.scenario);
       Simulation sim(r.built.model, r.built.state);
@@ -48,6 +55,8 @@ class ResidualContact : public ::testing::Test {
         sim.step();
         const test::PlateSample s = test::plate_sample(sim);
         r.peak_gap_reduction = std::max(r.peak_gap_reduction, s.gap_reduction);
+        if (s.closing_speed < 0.0 && r.reversal_force_drop < 0.0)
+          r.reversal_force_drop = peak - s.force;  // the first opening step
         peak = std::max(peak, s.force);
         if (s.closing_speed < 0.0) unloading.add(s.gap_reduction, s.force, peak);
         if (s.closing_speed < 0.0 && last_force > 0.0 && s.force <= 0.0 &&
@@ -57,6 +66,7 @@ class ResidualContact : public ::testing::Test {
         last_force = s.force;
       }
       r.residual_gap = unloading.zero();
+      r.peak_force = peak;
       r.crushed = sim.state();
       for (int st = 0; st < sim.model().station_count(); ++st) {
         r.residual.push_back(sim.residual_deformation(st));
@@ -92,7 +102,7 @@ TEST_F(ResidualContact, CrushedStemKeepsItsLargestAndResidualDeformation) {
   const Crushed& c = crushed();
   const PlasticLaw law = test::scenario_law(c.scenario, "wheat", "steel");
   const double d_max = 0.5 * c.peak_gap_reduction;  // m per contact, both plates alike
-  const double tol = test::kSanitized ? 0.05 : 0.02;  // sanitized: 32x the time step
+  const double tol = 0.02;
   ASSERT_NEAR(c.peak_gap_reduction, 1.2e-3, 1e-6);
   const double d_p = law.curves(false).residual(d_max);
   ASSERT_GT(d_p, 0.1e-3);
@@ -105,14 +115,18 @@ TEST_F(ResidualContact, CrushedStemKeepsItsLargestAndResidualDeformation) {
   // The plate contact has ended (the unloading branch returns to 0 at a gap reduction of
   // 2 d_p; the damped force a few um earlier, see UnloadingZero), the plate is 10 mm away,
   // and the history stays.
-  if (!test::kSanitized) {
-    // Not under the sanitizers' 1000x mass scaling: there the unloading is dynamic and the
-    // extrapolated zero came out 17.5 % past 2 d_p on 2026-12-17 (not yet explained; the
-    // Release run, quasi-static, holds it to 2 %).
-    EXPECT_NEAR(c.residual_gap / (2.0 * d_p), 1.0, tol);
-    EXPECT_GT(c.contact_end_gap_reduction, 2.0 * d_p * (1.0 - 0.005));
-    EXPECT_LT(c.contact_end_gap_reduction, 2.0 * d_p + 40e-6);
-  }
+  // Measured from the plate force, so only while the stroke is quasi-static: the dashpot
+  // takes little of the force where the plate turns (1.2 % of it in Release, 3.7 % at the
+  // sanitized mass scaling; 46 % at 1e5, where the check fails by 17.5 %).
+  EXPECT_LT(c.reversal_force_drop / c.peak_force, 0.05);
+  std::printf("[measured] residual gap %.5f of 2 d_p, contact end %.4g mm (2 d_p %.4g mm), "
+              "force drop at the reversal %.4g of the peak, d_max %.4f, d_p %.4f of the expected\n",
+              c.residual_gap / (2.0 * d_p), 1e3 * c.contact_end_gap_reduction, 2e3 * d_p,
+              c.reversal_force_drop / c.peak_force, c.crushed.d_max[(first + last) / 2] / d_max,
+              c.residual[(first + last) / 2] / d_p);
+  EXPECT_NEAR(c.residual_gap / (2.0 * d_p), 1.0, tol);
+  EXPECT_GT(c.contact_end_gap_reduction, 2.0 * d_p * (1.0 - 0.005));
+  EXPECT_LT(c.contact_end_gap_reduction, 2.0 * d_p + 40e-6);
   EXPECT_GT(c.crushed.machine_position[0], 5e-3);
   const auto [b0, b1] = test::stem_stations(*c.built.model, 1);
   for (int st = b0; st < b1; ++st) EXPECT_LE(c.crushed.d_max[st], 0.0) << "stem 1 untouched";
