@@ -27,6 +27,12 @@ int column(const std::vector<std::string>& header, const std::string& name) {
 }
 
 TEST(ThinStrawBed, PressedPastAHundredTimesItsFirstContactForceNothingCrossesTheSteel) {
+#ifdef BULK_TESTS_SANITIZED
+  // 7 s in Release, some 4 minutes under the sanitizers; a smaller bed never reaches 100x (12
+  // straws lie side by side, the plate at its limit only touches them). The bulk code paths run
+  // under the sanitizers in BulkColumns and Phases; this precision run is the Release build's.
+  GTEST_SKIP() << "Release-only precision run (see the comment)";
+#endif
   TempDir dir("thin-bed");
   BulkBed b;
   b.count = 40;  // fewer lie side by side without crossings and the plate at its lowest only touches
