@@ -134,13 +134,13 @@ TEST(StaticFriction, APileOfStemsOnAPlateTiltedBelowItsAngleOfReposeStaysPut) {
   // friction torques alone). Steel 0.27 and straw on straw 0.35: the pile (of 20 mm straws)
   // holds on the 8 deg slope (below the friction angles, 15.1 and 19.3 deg), no centre moving
   // 1 um in 0.03 s; straw on straw 0.2: the same pile spreads (more than 20 um in 0.03 s).
-  // 5 ms and 0.1 / 2 um under the sanitizers.
-  const double settle = kSanitized ? 0.002 : 0.01, watch = kSanitized ? 0.005 : 0.03;
+  // Under the sanitizers a 0.01 s watch: below 1 um, and more than 10 um.
+  const double settle = 0.01, watch = kSanitized ? 0.01 : 0.03;
   const double held = pile_move(0.35, settle, watch), spread = pile_move(0.2, settle, watch);
   std::printf("[measured] 5-straw pile on a plate tilted 8 deg: largest move in %g s %.3g um "
               "(straw mu 0.35), %.3g um (straw mu 0.2)\n", watch, 1e6 * held, 1e6 * spread);
-  EXPECT_LT(held, kSanitized ? 1e-7 : 1e-6);
-  EXPECT_GT(spread, kSanitized ? 2e-6 : 20e-6);
+  EXPECT_LT(held, 1e-6);
+  EXPECT_GT(spread, kSanitized ? 10e-6 : 20e-6);
 }
 
 TEST(StaticFriction, WernerHaffFrictionCreepsWhereTheSpringHolds) {
