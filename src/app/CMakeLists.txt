@@ -7,7 +7,7 @@ add_library(stemsim_app STATIC commands.cpp output_records.cpp progress.cpp thre
   yaml_inplace_edit.cpp regress_command.cpp regress_table.cpp regress_junit.cpp regress_update.cpp
   regress_report.cpp sweep_grid.cpp sweep_table.cpp sweep_report.cpp sweep_command.cpp)
 target_link_libraries(stemsim_app PUBLIC stemsim_sim stemsim_checkpoint stemsim_phases stemsim_bulk stemsim_output stemsim_scenario CLI11::CLI11 yaml-cpp
-  stemsim_fit stemsim_report)
+  stemsim_fit stemsim_report stemsim_feed)
 
 add_executable(stemsim main.cpp)
 target_link_libraries(stemsim PRIVATE stemsim_app)

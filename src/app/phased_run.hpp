@@ -47,6 +47,9 @@ class PhasedRun {
   void summarize(nlohmann::json& doc) const;
   void write_plots(const std::filesystem::path& out_dir) const;
 
+  /// The bulk meter of the `bulk:` block (null without one).
+  const BulkMeter* bulk_meter() const { return bulk_ ? &*bulk_ : nullptr; }
+
   /// While the run goes on (the loop's condition; false at once for a finished run resumed).
   bool running(const Simulation& sim) const { return phases_.running(sim.state()); }
   /// Everything above for a checkpoint (RunDriverState::extra), and back.

@@ -17,6 +17,7 @@
 #include "core/input_error.hpp"
 #include "output/stems_csv.hpp"
 #include "output/summary_json.hpp"
+#include "feed/grown_state.hpp"
 #include "sim/model_builder.hpp"
 
 namespace stemsim {
@@ -85,7 +86,23 @@ RunDriver::RunDriver(const Scenario& sc, const RunOptions& options) : sc_(sc), o
     throw InputError("--resume", 0, "", "either --resume or --from, not both");
   if (options.threads > 0) omp_set_num_threads(options.threads);
   BuiltScenario built = build_scenario(sc);  // throws InputError before anything is written
-  thread_choice_ = choose_threads(options.threads, built.model->segments.size());
+  std::size_t segments = built.model->segments.size();
+  if (sc.feed) {
+    feed_.emplace(sc, *built.model);
+    most_charges_ = feed_->charges_due(sc.simulation.motion_end(), 0.5 * built.model->time_step);
+    segments += static_cast<std::size_t>(most_charges_) * sc.feed->count * sc.stems[sc.feed->group].segments;
+    if (!options.resume.empty()) {
+      // The model of the checkpoint: the charges it had been fed (their stems; the state
+      // says where they are).
+      const Checkpoint peek = read_checkpoint(options.resume);
+      const int fed = peek.run.driver.extra.contains("feed")
+                          ? peek.run.driver.extra.at("feed").at("charges").get<int>()
+                          : 0;
+      for (int n = 0; n < fed; ++n) charges_.push_back(charge_properties(sc, n));
+      if (fed > 0) built = build_scenario(sc, charges_);
+    }
+  }
+  thread_choice_ = choose_threads(options.threads, segments);
   omp_set_num_threads(thread_choice_.threads);
   threads_ = thread_choice_.threads;
   check_probes(sc, *built.model);
@@ -118,8 +135,13 @@ RunDriver::RunDriver(const Scenario& sc, const RunOptions& options) : sc_(sc), o
   } else {
     sim_ = std::make_unique<Simulation>(built.model, std::move(built.state));
   }
+  if (feed_ && !resumed_) feed_due_charges();  // a crank that starts retracted: the first charge
   phased_ = std::make_unique<PhasedRun>(sc, *sim_);  // throws InputError for a bad bulk block
   if (resumed_ && driver_.extra.contains("phased")) phased_->restore(driver_.extra.at("phased"));
+  if (feed_) {
+    strokes_ = std::make_unique<StrokeLog>(*feed_, *sc.bulk);
+    if (resumed_ && driver_.extra.contains("feed")) strokes_->restore(driver_.extra.at("feed").at("strokes"));
+  }
   if (!resumed_) {
     probe_start_ = probe_positions(sc, *sim_);
     next_record_ = sim_->model().output_every;
@@ -172,6 +194,11 @@ void RunDriver::record() {
     if (!log_->link_names().empty()) {
       SensorSample s = sensor_sample(*sim_);
       s.extra = phased_->record(*sim_);
+      if (strokes_) {
+        const BulkMeter& meter = *phased_->bulk_meter();
+        strokes_->sample(sim_->model(), sim_->state(), meter, sim_->link_poses(),
+                         sim_->link_loads()[meter.moving_index()].force);
+      }
       log_->add(s);
       sensors_->append(*log_, s);
     }
@@ -195,6 +222,8 @@ RunProgress RunDriver::progress() const {
   p.driver = driver_;
   p.driver.phase_index = static_cast<int>(phased_->phase_index());
   p.driver.extra["phased"] = phased_->save();
+  if (strokes_)
+    p.driver.extra["feed"] = {{"charges", static_cast<int>(charges_.size())}, {"strokes", strokes_->save()}};
   return p;
 }
 
@@ -240,11 +269,48 @@ nlohmann::json RunDriver::summary_document(double wall) const {
   const nlohmann::json probes = probes_json(sc_, probe_start_, probe_positions(sc_, *sim_));
   if (!probes.empty()) doc["probes"] = probes;
   phased_->summarize(doc);
+  if (strokes_) {
+    doc["strokes"] = strokes_->summary();
+    doc["feed"] = {{"charges", static_cast<int>(charges_.size())},
+                   {"stems_per_charge", sc_.feed->count},
+                   {"stems", static_cast<int>(sim_->model().stems.size())}};
+    if (!feed_failure_.empty()) doc["feed"]["failure"] = feed_failure_;
+  }
   return doc;
 }
 
+void RunDriver::feed_due_charges() {
+  const double tolerance = 0.5 * sim_->model().time_step;
+  while (static_cast<int>(charges_.size()) < feed_->charges_due(sim_->state().motion_time, tolerance)) {
+    const Model& old = sim_->model();
+    const State& now = sim_->state();
+    const int n = static_cast<int>(charges_.size());
+    charges_.push_back(draw_charge(sc_, n, segment_capsules(old, now)));
+    BuiltScenario built = build_scenario(sc_, charges_);
+    SimulationSnapshot snapshot = sim_->snapshot();
+    snapshot.state = grow_state(old, now, *built.model, std::move(built.state));
+    const StageTimer timer = sim_->timer();
+    auto grown = std::make_unique<Simulation>(built.model, std::move(snapshot), Simulation::Grown{});
+    grown->timer() = timer;
+    sim_ = std::move(grown);
+    if (!options_.quiet && sim_->state().time > 0.0)
+      fmt::print("\rcharge {} arrived at t = {:.6g} s: {} stems{:20}\n", n + 1,
+                 sim_->state().time, sim_->model().stems.size(), "");
+  }
+}
+
+std::string RunDriver::progress_label() const {
+  std::string label = phased_->progress_label();
+  if (feed_) {
+    const int stroke = feed_->stroke_at(sim_->state().motion_time);
+    label += fmt::format("{}stroke {}/{}", label.empty() ? "" : " ", stroke, most_charges_);
+  }
+  return label;
+}
+
 void RunDriver::advance() {
-  const Model& m = sim_->model();
+  // Copies: a fed charge replaces the simulation and its model.
+  const double dt = sim_->model().time_step, output_every = sim_->model().output_every;
   const double every = sc_.output.checkpoint_every;
   ProgressLine progress(!options_.quiet, phased_->latest_end(), sim_->state().time,
                         sim_->state().step);
@@ -253,18 +319,30 @@ void RunDriver::advance() {
     sim_->step();
     const std::size_t phase = phased_->phase_index();
     more = phased_->after_step(*sim_);
-    if (sim_->state().time >= next_record_ - 0.5 * m.time_step) {
+    if (strokes_) {
+      const BulkMeter& meter = *phased_->bulk_meter();
+      strokes_->observe(sim_->model(), sim_->state(), meter, sim_->link_poses(),
+                        sim_->link_loads()[meter.moving_index()].force);
+      if (more) {
+        try {
+          feed_due_charges();
+        } catch (const InputError& e) {
+          feed_failure_ = e.what();
+          more = false;
+        }
+      }
+    }
+    if (sim_->state().time >= next_record_ - 0.5 * dt) {
       record();
-      next_record_ += m.output_every;
+      next_record_ += output_every;
     } else if (phases && (phase != phased_->phase_index() || !more)) {
       record();  // every phase's end is in the records
     }
-    if (every > 0.0 && sim_->state().time >= next_checkpoint_ - 0.5 * m.time_step) {
+    if (every > 0.0 && sim_->state().time >= next_checkpoint_ - 0.5 * dt) {
       next_checkpoint_ += every;
       write_checkpoint();
     }
-    progress.update(sim_->state().time, sim_->state().step, phased_->progress_label(),
-                    phased_->latest_end());
+    progress.update(sim_->state().time, sim_->state().step, progress_label(), phased_->latest_end());
     if ((stop_signal_ = StopSignals::received()) != 0) break;
   }
   progress.finish();
@@ -295,6 +373,10 @@ RunOutcome RunDriver::run() {
     exit_code = kExitUnstable;
     failure = e.what();
   }
+  if (!feed_failure_.empty()) {
+    exit_code = kExitBadInput;
+    failure = feed_failure_;
+  }
   if (exit_code == 0 && stop_signal_ != 0) exit_code = kExitStopped;
   return finish(exit_code, failure);
 }
@@ -316,6 +398,7 @@ RunOutcome RunDriver::finish(int exit_code, const std::string& failure) {
   if (!log_->link_names().empty() && sc_.output.plots) {
     write_force_plots(options_.out_dir, *sim_, *log_);
     phased_->write_plots(options_.out_dir);
+    if (strokes_) strokes_->write_plots(options_.out_dir);
   }
   bool all_passed = true;
   std::optional<InputError> expect_error;

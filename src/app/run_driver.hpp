@@ -15,6 +15,9 @@
 #include "app/run_scenario.hpp"
 #include "app/thread_choice.hpp"
 #include "checkpoint/checkpoint.hpp"
+#include "feed/fed_charge.hpp"
+#include "feed/feed_schedule.hpp"
+#include "feed/stroke_log.hpp"
 #include "output/sensors_csv.hpp"
 #include "output/vtk_series.hpp"
 #include "sim/simulation.hpp"
@@ -39,6 +42,11 @@ class RunDriver {
   /// Steps until the end, a stop signal or instability (SimulationUnstable escapes).
   void advance();
   void record();
+  /// A baler's charges due by now (feed:), each placed among the stems there and the run
+  /// continued on the grown model. Throws InputError when a charge finds no room.
+  void feed_due_charges();
+  /// The progress line's label: the phase and the stroke.
+  std::string progress_label() const;
   /// Writes checkpoints/checkpoint-NNNNNN.ckpt and a partial summary.json.
   void write_checkpoint();
   RunProgress progress() const;
@@ -52,6 +60,11 @@ class RunDriver {
   ThreadChoice thread_choice_;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<PhasedRun> phased_;  // phases, bulk measurement, quasi-static watch
+  std::optional<FeedSchedule> feed_;     // a baler's feed (null without feed:)
+  std::vector<FedCharge> charges_;       // the charges fed so far, in order
+  std::unique_ptr<StrokeLog> strokes_;   // per-stroke results (with feed:)
+  int most_charges_ = 0;                 // charges the run can get
+  std::string feed_failure_;             // a charge that found no room (the run ends, exit 2)
   std::unique_ptr<SensorLog> log_;
   std::optional<SensorCsvFile> sensors_;
   std::optional<VtkSeries> vtk_;

@@ -34,6 +34,13 @@ class BulkMeter {
   /// Index of the link in the model's moving links (sensors.csv order).
   std::size_t moving_index() const { return moving_index_; }
 
+  /// The unit chamber direction n (from the link into the chamber, world frame) at `link_poses`.
+  Vec3 chamber_direction(const Model& model, const std::vector<Eigen::Isometry3d>& link_poses) const {
+    return side_ * joint_axis_world(model, link_poses);
+  }
+  /// The link's index in the machine description.
+  int link() const { return link_; }
+
   /// `link_force` (N, world frame): the stems' force on the link; `link_poses` at `state`.
   BulkReading read(const Model& model, const State& state,
                    const std::vector<Eigen::Isometry3d>& link_poses, const Vec3& link_force) const;

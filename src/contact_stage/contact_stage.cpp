@@ -49,6 +49,7 @@ class DemContactStage final : public ContactStage {
   ContactHistory history() const override;
   void restore(const Model& model, State& state, const ContactHistory& history) override;
   void carry_stem_springs(const ContactHistory& history) override;
+  void carry_grown(const ContactHistory& history) override;
 
  private:
   void update_machine(State& state);
@@ -295,6 +296,17 @@ void DemContactStage::carry_stem_springs(const ContactHistory& h) {
     spring_keys_.push_back(h.spring_keys[k]);
     springs_.push_back(h.springs[k]);
   }
+}
+
+void DemContactStage::carry_grown(const ContactHistory& h) {
+  // Appended stems keep the segment ids of the old ones, so every key still names its pair.
+  spring_keys_ = h.spring_keys;
+  springs_ = h.springs;
+  absorbed_elastic_work_ = h.absorbed_elastic_work;
+  stored_elastic_energy_ = h.stored_elastic_energy;
+  initial_elastic_energy_ = h.initial_elastic_energy;
+  plastic_work_.restore_total(h.plastic_work);
+  computed_ = h.built;
 }
 
 ContactPower DemContactStage::compute(const Model& model, State& state, StageTimer& timer,

@@ -62,6 +62,10 @@ class ContactStage {
   /// A fresh stage that carries the stem-pair springs of `history` (by key) into its first
   /// pair list (`--from`: a bed's friction history under another machine).
   virtual void carry_stem_springs(const ContactHistory& history) = 0;
+  /// A fresh stage for a model that is the history's model with stems appended (a baler's
+  /// charge, src/feed): every spring by key (stem pairs and machine links), the elastic
+  /// balance and the plastic-work total carried on; its first compute() builds a new list.
+  virtual void carry_grown(const ContactHistory& history) = 0;
 };
 
 /// The stage for a model (null when the model has neither contacts nor machine).

@@ -9,7 +9,7 @@ add_library(stemsim_scenario STATIC
   read_motion.cpp
   read_phases.cpp
   read_run.cpp
-  read_stems.cpp
+  read_stems.cpp read_feed.cpp
   scenario_reader.cpp
   yaml_document.cpp
   yaml_value.cpp)

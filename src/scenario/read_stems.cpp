@@ -15,16 +15,6 @@ double read_fraction(const YamlValue& value) {
   return value.number(Range::closed(0.0, 1.0));
 }
 
-Box read_box(const YamlValue& value) {
-  if (!value.is_list() || value.node().size() != 2)
-    value.fail("a list of two corners [[x0, y0, z0], [x1, y1, z1]]");
-  const auto corners = value.items();
-  Box b{corners[0].vec3(), corners[1].vec3()};
-  for (int i = 0; i < 3; ++i)
-    if (!(b.hi[i] > b.lo[i])) corners[1].fail("a second corner above the first in x, y and z");
-  return b;
-}
-
 PlacementSpec read_placement(const std::optional<YamlValue>& value, const SourceRef& group) {
   PlacementSpec p;
   p.source = group;
@@ -79,6 +69,16 @@ PointLoadSpec read_load(const YamlValue& value) {
 
 }  // namespace
 
+Box read_box(const YamlValue& value) {
+  if (!value.is_list() || value.node().size() != 2)
+    value.fail("a list of two corners [[x0, y0, z0], [x1, y1, z1]]");
+  const auto corners = value.items();
+  Box b{corners[0].vec3(), corners[1].vec3()};
+  for (int i = 0; i < 3; ++i)
+    if (!(b.hi[i] > b.lo[i])) corners[1].fail("a second corner above the first in x, y and z");
+  return b;
+}
+
 StemGroupSpec read_stem_group(const YamlValue& value, const ReadContext& ctx) {
   const YamlMap m = value.map();
   m.keys({"material", "count", "length", "outer_diameter", "wall_thickness", "segments",
@@ -93,7 +93,8 @@ StemGroupSpec read_stem_group(const YamlValue& value, const ReadContext& ctx) {
     for (const auto& n : ctx.material_names) names += (names.empty() ? "" : ", ") + n;
     material.fail("the name of a material defined under materials (" + names + ")");
   }
-  if (const auto v = m.optional("count")) g.count = v->integer(1, 10'000'000);
+  // A group of no stems serves as the properties of a baler's charges (feed.stems.group).
+  if (const auto v = m.optional("count")) g.count = v->integer(0, 10'000'000);
   if (const auto v = m.optional("segments")) g.segments = v->integer(1, 100'000);
   g.length = read_distribution(m.required("length"), Range::positive());
   g.outer_diameter = read_distribution(m.required("outer_diameter"), Range::positive());

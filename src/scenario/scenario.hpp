@@ -261,6 +261,18 @@ struct BulkSpec {
   SourceRef source;
 };
 
+/// `feed:` (interface.md "Bulk, baler and restart", README "Square baler"): a charge of new
+/// stems with a group's properties, placed without overlap in `placement.region`, every time
+/// the crank of `joint` passes the dead centre at which its link is retracted from the chamber.
+struct FeedSpec {
+  std::string joint;          // a joint driven by a `crank` profile
+  int group = 0;              // index of the stem group whose properties the charges take
+  int count = 0;              // stems per charge
+  PlacementSpec placement;    // Fill: region and orientation (default planar, lying flat in z)
+  Vec3 velocity = Vec3::Zero();  // m/s, of the stems as they arrive
+  SourceRef source;
+};
+
 /// A point on a stem whose position and displacement the summary reports
 /// (`probes.<name>.dx` etc.), e.g. a cantilever tip.
 struct ProbeSpec {
@@ -310,6 +322,7 @@ struct Scenario {
   std::vector<ExpectSpec> expect;
   std::vector<PhaseSpec> phases;  // empty: one phase of simulation.duration, motions run
   std::optional<BulkSpec> bulk;
+  std::optional<FeedSpec> feed;
   /// Hash of the resolved content (the YAML after --set overrides, params files, URDF, motion
   /// tables; not output.checkpoint_every): a checkpoint resumes only the scenario it came from.
   std::string content_hash;

@@ -76,7 +76,7 @@ Scenario read_scenario(const std::filesystem::path& file,
   const YamlValue root(doc.root, doc.file, "", &applied);
   const YamlMap top = root.map();
   top.keys({"name", "machine", "packages", "link_materials", "motion", "materials", "stems",
-            "simulation", "output", "expect", "phases", "bulk"});
+            "simulation", "output", "expect", "phases", "bulk", "feed"});
 
   Scenario s;
   s.file = std::filesystem::absolute(file).lexically_normal().string();
@@ -122,6 +122,16 @@ Scenario read_scenario(const std::filesystem::path& file,
   if (const auto v = top.optional("bulk")) {
     if (s.machine_file.empty()) v->fail("no bulk: without a machine (it measures on a machine link)");
     s.bulk = read_bulk(*v);
+  }
+  if (const auto v = top.optional("feed")) {
+    if (!s.bulk) v->fail("a feed with a bulk: block naming the plunger link (strokes are measured on it)");
+    s.feed = read_feed(*v, static_cast<int>(s.stems.size()));
+    const bool driven = std::any_of(s.motion.begin(), s.motion.end(), [&](const MotionSpec& m) {
+      return m.joint == s.feed->joint && m.profile.type == MotionProfileSpec::Type::Crank;
+    });
+    if (!driven)
+      v->fail(fmt::format("a feed.joint driven by a crank profile under motion ('{}' is not)",
+                          s.feed->joint));
   }
   s.simulation = read_simulation(top.required("simulation"), phases_total_time(s.phases));
   if (!s.phases.empty()) {

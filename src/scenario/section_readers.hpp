@@ -52,6 +52,11 @@ std::vector<PhaseSpec> read_phases(const YamlValue& value);
 double phases_total_time(const std::vector<PhaseSpec>& phases);
 /// `bulk`: {link, area, height_at_zero}.
 BulkSpec read_bulk(const YamlValue& value);
+/// `feed`: {joint, stems: {group, count}, region: {box}, orientation, direction, velocity};
+/// the group must be one of the `group_count` stem groups.
+FeedSpec read_feed(const YamlValue& value, int group_count);
+/// `[[x0, y0, z0], [x1, y1, z1]]` with the second corner above the first.
+Box read_box(const YamlValue& value);
 OutputSpec read_output(const YamlValue& value);
 /// `expect.<i>`: a value, a [min, max] range or a golden curve (reference relative to base_dir).
 ExpectSpec read_expect(const YamlValue& value, const std::filesystem::path& base_dir);

@@ -8,4 +8,4 @@ add_library(stemsim_sim STATIC
   stable_time_step.cpp
 )
 target_link_libraries(stemsim_sim PUBLIC stemsim_model stemsim_stems stemsim_collision
-  stemsim_contact_stage OpenMP::OpenMP_CXX)
+  stemsim_contact_stage stemsim_feed OpenMP::OpenMP_CXX)

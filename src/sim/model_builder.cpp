@@ -11,6 +11,7 @@
 #include "stems/stem_builder.hpp"
 #include "stems/stem_placement.hpp"
 #include "contact_stage/contact_setup.hpp"
+#include "feed/fed_charge.hpp"
 
 namespace stemsim {
 
@@ -34,17 +35,6 @@ void index_joints(Model& model) {
 
 namespace {
 
-StemProperties sample_stem(const StemGroupSpec& g, std::mt19937_64& rng) {
-  StemProperties p;
-  p.length = g.length.sample(rng);
-  p.outer_diameter = g.outer_diameter.sample(rng);
-  p.wall_thickness = g.wall_thickness.sample(rng);
-  p.curvature = g.curvature.sample(rng);
-  p.taper = g.taper.sample(rng);
-  p.segments = g.segments;
-  return p;
-}
-
 /// History nodes per segment so that the node spacing is at most a quarter of
 /// the smallest nominal outer radius (a crossing chord spans several nodes: README "Contact
 /// laws"), at least 4, at most kMaxHistoryNodes.
@@ -60,9 +50,29 @@ int automatic_history_nodes(const Scenario& sc) {
   return std::min(k, kMaxHistoryNodes);
 }
 
-}  // namespace
+/// Stems of one fed charge, appended after the groups' stems (free: no supports or loads).
+void append_charge(const Scenario& sc, const FedCharge& charge,
+                   const std::map<std::string, int>& material_index, Model& model, State& state) {
+  StemGroupSpec group = sc.stems[sc.feed->group];
+  group.initial_velocity = sc.feed->velocity;
+  group.initial_angular_velocity = Vec3::Zero();
+  const MaterialSpec& material = sc.materials.at(group.material);
+  for (std::size_t k = 0; k < charge.props.size(); ++k)
+    append_stem(group, sc.feed->group, material_index.at(group.material), material,
+                charge.props[k], charge.poses[k], model, state);
+}
 
-BuiltScenario build_scenario(const Scenario& sc) {
+/// Charges a run can get: one per crank revolution of its motion time, and one more.
+int most_charges(const Scenario& sc) {
+  for (const MotionSpec& m : sc.motion) {
+    if (m.joint != sc.feed->joint) continue;
+    return static_cast<int>(std::ceil(sc.simulation.motion_end() * m.profile.rpm / 60.0 - 1e-9)) + 1;
+  }
+  return 0;
+}
+
+/// The model and its start state, without the time step.
+BuiltScenario build_model(const Scenario& sc, std::span<const FedCharge> charges) {
   BuiltScenario built;
   built.model = std::make_shared<Model>();
   Model& model = *built.model;
@@ -115,6 +125,7 @@ BuiltScenario build_scenario(const Scenario& sc) {
       for (const PointLoadSpec& l : group.loads) append_point_load(l, stem, model);
     }
   }
+  for (const FedCharge& charge : charges) append_charge(sc, charge, material_index, model, state);
   index_joints(model);
   state.joint_buckled.assign(model.joints.size(), 0);
   angular_momentum_from_velocity(model, state);
@@ -124,6 +135,21 @@ BuiltScenario build_scenario(const Scenario& sc) {
   attach_contacts_and_machine(sc, model, state, contact_stiffness);
 
   model.time_step_limit = critical_time_step(model, contact_stiffness);
+  return built;
+}
+
+}  // namespace
+
+BuiltScenario build_scenario(const Scenario& sc, std::span<const FedCharge> charges) {
+  BuiltScenario built = build_model(sc, charges);
+  Model& model = *built.model;
+  if (sc.feed) {
+    // One time step for the whole run, whatever has been fed: the stable limit of the model
+    // with every charge the run can get (their properties; where they lie does not matter).
+    std::vector<FedCharge> all;
+    for (int n = 0; n < most_charges(sc); ++n) all.push_back(charge_properties(sc, n));
+    model.time_step_limit = std::min(model.time_step_limit, build_model(sc, all).model->time_step_limit);
+  }
   const double limit = model.time_step_limit;
   if (sc.simulation.auto_time_step) {
     model.time_step = std::isfinite(limit) ? sc.simulation.safety_factor * limit

@@ -28,6 +28,17 @@ Simulation::Simulation(std::shared_ptr<const Model> model, SimulationSnapshot sn
   if (contacts_) contacts_->restore(*model_, state_, snapshot.contacts);
 }
 
+Simulation::Simulation(std::shared_ptr<const Model> model, SimulationSnapshot snapshot, Grown)
+    : model_(std::move(model)), state_(std::move(snapshot.state)) {
+  contacts_ = make_contact_stage(*model_);
+  if (contacts_) contacts_->carry_grown(snapshot.contacts);
+  // The forces of now for the next half kick; dt = 0 books no work, and the ledger (with its
+  // initial energy) is the old run's.
+  const EnergyLedger carried = state_.energy;
+  compute_forces(0.0);
+  state_.energy = carried;
+}
+
 void Simulation::start() {
   // Forces at the start for the first half kick, and the initial energy.
   compute_forces(0.0);

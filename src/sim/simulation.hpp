@@ -31,6 +31,11 @@ class Simulation {
   /// the original run took next, bit for bit (no force evaluation here: the snapshot's forces
   /// are those of its last step).
   Simulation(std::shared_ptr<const Model> model, SimulationSnapshot snapshot);
+  /// A run continued with stems appended to the model of `snapshot` (a baler's charge,
+  /// src/feed): the old stems' state, springs and energy ledger carried on, the forces of now
+  /// evaluated (no step is taken, nothing is integrated).
+  struct Grown {};
+  Simulation(std::shared_ptr<const Model> model, SimulationSnapshot snapshot, Grown);
   ~Simulation();
 
   /// Advances one time step (velocity Verlet):

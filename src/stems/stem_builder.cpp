@@ -64,6 +64,17 @@ void resize_state(const Model& model, State& state) {
 
 }  // namespace
 
+StemProperties sample_stem(const StemGroupSpec& g, std::mt19937_64& rng) {
+  StemProperties p;
+  p.length = g.length.sample(rng);
+  p.outer_diameter = g.outer_diameter.sample(rng);
+  p.wall_thickness = g.wall_thickness.sample(rng);
+  p.curvature = g.curvature.sample(rng);
+  p.taper = g.taper.sample(rng);
+  p.segments = g.segments;
+  return p;
+}
+
 int append_stem(const StemGroupSpec& group, int group_index, int material_index,
                 const MaterialSpec& material, const StemProperties& props, const StemPose& pose,
                 Model& model, State& state) {

@@ -1,5 +1,7 @@
 #pragma once
 // Builds the segments and joints of one stem from its sampled properties (physics.md §1).
+#include <random>
+
 #include "core/vec.hpp"
 #include "scenario/scenario.hpp"
 #include "model/model.hpp"
@@ -16,6 +18,9 @@ struct StemProperties {
   double curvature = 0.0;       // 1/m, natural curvature
   int segments = 1;
 };
+
+/// A stem's properties drawn from its group's distributions (length, D, t, curvature, taper).
+StemProperties sample_stem(const StemGroupSpec& group, std::mt19937_64& rng);
 
 /// Where and how the stem lies initially.
 struct StemPose {
