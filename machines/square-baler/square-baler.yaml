@@ -42,8 +42,9 @@ bulk: {link: plunger, area: 0.01035, height_at_zero: 0.575}
 simulation:
   duration: 2.58
   time_step: auto
-  mass_scaling: 1.0e4
-  gravity: [0, 0, -0.0981]
+  mass_scaling: 1.0e3
+  gravity: [0, 0, -0.981]
+  history_stations: 16
   seed: 1
 output:
   every: 0.005

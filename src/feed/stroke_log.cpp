@@ -1,5 +1,6 @@
 #include "feed/stroke_log.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -54,15 +55,22 @@ void StrokeLog::observe(const Model& model, const State& state, const BulkMeter&
   if (r->reached_front || !front_passed) return;
   r->reached_front = true;
   const Vec3 face = poses[meter.link()].translation();
+  const double chamber = height_at_zero_ - meter.read(model, state, poses, link_force).travel;  // m
   const SegmentParams& seg = model.segments;
   double reach = 0.0, mass = 0.0;  // m, kg
+  std::vector<char> out(model.stems.size(), 0);
   for (std::size_t i = 0; i < seg.size(); ++i) {
     const double ahead = (state.position[i] - face).dot(n);
     if (!(ahead > 0.0)) continue;
+    if (ahead > chamber) {
+      out[seg.stem[i]] = 1;
+      continue;
+    }
     const Vec3 axis = state.orientation[i] * Vec3::UnitX();
     reach = std::max(reach, ahead + seg.half_length[i] * std::abs(axis.dot(n)) + seg.radius[i]);
     mass += seg.mass[i] / model.mass_scaling;
   }
+  r->ejected = static_cast<int>(std::count(out.begin(), out.end(), 1));
   r->bale_length = reach;
   r->bale_density = reach > 0.0 ? mass / (area_ * reach) : 0.0;
   std::size_t damaged = 0;
@@ -91,6 +99,7 @@ nlohmann::json StrokeLog::summary() const {
                     {"bale_length", number_or_null(r.bale_length, r.reached_front)},
                     {"bale_density", number_or_null(r.bale_density, r.reached_front)},
                     {"damaged_fraction", number_or_null(r.damaged_fraction, r.reached_front)},
+                    {"ejected", r.ejected},
                     {"complete", r.reached_front}});
   }
   return list;
@@ -127,7 +136,8 @@ nlohmann::json StrokeLog::save() const {
                     {"peak_force", r.peak_force}, {"peak_angle", r.peak_angle},
                     {"reached_front", r.reached_front}, {"bale_length", r.bale_length},
                     {"bale_density", r.bale_density}, {"damaged_fraction", r.damaged_fraction},
-                    {"stems", r.stems}, {"angle_deg", r.angle_deg}, {"force", r.force}});
+                    {"stems", r.stems}, {"ejected", r.ejected}, {"angle_deg", r.angle_deg},
+                    {"force", r.force}});
   }
   return {{"last_angle", last_angle_}, {"strokes", list}};
 }
@@ -147,6 +157,7 @@ void StrokeLog::restore(const nlohmann::json& j) {
     r.bale_density = e.at("bale_density").get<double>();
     r.damaged_fraction = e.at("damaged_fraction").get<double>();
     r.stems = e.at("stems").get<int>();
+    r.ejected = e.at("ejected").get<int>();
     r.angle_deg = e.at("angle_deg").get<std::vector<double>>();
     r.force = e.at("force").get<std::vector<double>>();
     strokes_.push_back(std::move(r));

@@ -6,8 +6,11 @@
 //   peak_force: the largest force of the stems on the plunger along the chamber direction n
 //     (N, every step of the stroke);
 //   bale_length: at the stroke's front dead centre (the plunger furthest in), how far the
-//     stems reach ahead of the plunger face: max over segments ahead of the face of
+//     stems reach ahead of the plunger face: max over segments in the chamber (ahead of the
+//     face, centre short of the chamber's end at bulk.height_at_zero - travel) of
 //     (c - face) . n + h |a . n| + r (centre c, half length h, axis a, radius r), m;
+//   ejected: stems with a segment centre past the chamber's end (out of the machine), not in
+//     the bale;
 //   bale_density: the true mass of those segments / (bulk.area bale_length), kg/m^3;
 //   damaged_fraction: damaged history nodes / all nodes (the damaged share of the stems'
 //     length, all stems), at the front dead centre.
@@ -34,12 +37,14 @@ struct StrokeRecord {
   double bale_density = 0.0;      // kg/m^3
   double damaged_fraction = 0.0;
   int stems = 0;                  // stems in the machine during the stroke
+  int ejected = 0;                // stems past the chamber's end at the front dead centre
   std::vector<double> angle_deg, force;  // the curve, at the output records
 };
 
 class StrokeLog {
  public:
-  StrokeLog(const FeedSchedule& schedule, const BulkSpec& bulk) : schedule_(schedule), area_(bulk.area) {}
+  StrokeLog(const FeedSchedule& schedule, const BulkSpec& bulk)
+      : schedule_(schedule), area_(bulk.area), height_at_zero_(bulk.height_at_zero) {}
 
   /// After every step: the force on the plunger (N, world) and the poses of now.
   void observe(const Model& model, const State& state, const BulkMeter& meter,
@@ -62,6 +67,7 @@ class StrokeLog {
 
   FeedSchedule schedule_;
   double area_ = 0.0;           // m^2
+  double height_at_zero_ = 0.0; // m, chamber length ahead of the face at joint position 0
   double last_angle_ = 0.0;     // rad from retracted, at the last observation
   std::vector<StrokeRecord> strokes_;
 };

@@ -62,6 +62,10 @@ TEST(SquareBaler, AChargeArrivesEachRevolutionWithThePlungerRetractedAndNoStemIs
     EXPECT_GT(strokes[n]["peak_force"].get<double>(), 0.0);
     EXPECT_GT(strokes[n]["bale_length"].get<double>(), 0.0);
     EXPECT_GT(strokes[n]["bale_density"].get<double>(), 0.0);
+    // Stems that glide out of the open chamber (gravity 0.0981 m/s^2: friction stops them
+    // slowly) are counted, never deleted (the mass check below has them all).
+    EXPECT_GE(strokes[n]["ejected"].get<int>(), 0);
+    EXPECT_LE(strokes[n]["ejected"].get<int>(), strokes[n]["stems"].get<int>());
   }
   EXPECT_FALSE(strokes[2]["complete"].get<bool>());
   // Mass conservation: every fed straw is in the machine (tube section x length x density).
