@@ -37,7 +37,16 @@ int check_command(const CheckCommand& cmd) {
   if (m.machine) {
     fmt::print("  machine: {} ({} links, {} joints)\n", sc.machine_file,
                m.machine->description.links.size(), m.machine->description.joints.size());
-    for (const MotionSpec& mo : sc.motion) fmt::print("    motion on joint '{}'\n", mo.joint);
+    for (const MotionSpec& mo : sc.motion) {
+      const int j = m.machine->description.find_joint(mo.joint);
+      if (j >= 0 && m.machine->load_driven(j)) {
+        fmt::print("    joint '{}' follows the load ({} kg{})\n", mo.joint,
+                   m.machine->joint_load[j]->inertia,
+                   m.machine->description.joints[j].type == JointType::Revolute ? " m^2" : "");
+      } else {
+        fmt::print("    motion on joint '{}'\n", mo.joint);
+      }
+    }
   }
   fmt::print("  time step: {:.4g} s (stable limit {:.4g} s{}), duration {:.4g} s, {} steps\n",
              m.time_step, m.time_step_limit, sc.simulation.auto_time_step ? ", auto" : "",

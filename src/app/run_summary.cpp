@@ -101,6 +101,15 @@ Summary make_summary(const Scenario& sc, const Simulation& sim, const SensorLog&
   for (int st = 0; st < static_cast<int>(Stage::Count); ++st) {
     out.stage_time[std::string(kStageNames[st])] = sim.timer().seconds(static_cast<Stage>(st));
   }
+  if (m.machine) {
+    // README "Load-driven joints": where each joint that follows a load ended.
+    const MachineModel& machine = *m.machine;
+    for (std::size_t j = 0; j < machine.joint_load.size(); ++j) {
+      if (!machine.joint_load[j]) continue;
+      out.extra["load_driven_joints"][machine.description.joints[j].name] = {
+          {"final_position", s.machine_position[j]}, {"final_velocity", s.machine_velocity[j]}};
+    }
+  }
   out.damaged_length_fraction = damaged_length_fraction(m, s);
   out.mass_scaling = m.mass_scaling;
   out.kinetic_to_elastic_ratio = e.elastic() > 0.0 ? e.kinetic / e.elastic() : 0.0;

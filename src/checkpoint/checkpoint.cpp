@@ -14,7 +14,8 @@ namespace stemsim {
 namespace {
 
 constexpr std::string_view kMagic = "STEMSIM-CHECKPOINT\n";
-constexpr std::uint32_t kFormatVersion = 2;  // 2: motion clock, phase damping, extra columns
+constexpr std::uint32_t kFormatVersion = 3;  // 2: motion clock, phase damping, extra columns;
+                                             // 3: load-driven joint forces
 
 nlohmann::json header_json(const CheckpointHeader& h) {
   return {{"stemsim_version", h.version},   {"scenario", h.scenario_name},
@@ -64,6 +65,7 @@ void put_state(BinaryWriter& w, const State& s) {
   w.tag("MACH");
   w.put(s.machine_position);
   w.put(s.machine_velocity);
+  w.put(s.machine_force);
   w.put(s.motion_time);
   w.put<std::uint8_t>(s.motions_running ? 1 : 0);
   w.put(s.phase_damping);
@@ -94,6 +96,7 @@ void get_state(BinaryReader& r, State& s) {
   r.tag("MACH");
   r.get(s.machine_position);
   r.get(s.machine_velocity);
+  r.get(s.machine_force);
   r.get(s.motion_time);
   s.motions_running = r.get<std::uint8_t>() != 0;
   r.get(s.phase_damping);

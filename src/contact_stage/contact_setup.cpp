@@ -74,6 +74,8 @@ std::shared_ptr<MachineModel> load_machine(const Scenario& sc) {
   }
 
   machine->joint_motion.resize(d.joints.size());
+  machine->joint_load.resize(d.joints.size());
+  std::vector<const MotionProfileSpec*> load_driven_spec(d.joints.size(), nullptr);
   for (std::size_t i = 0; i < sc.motion.size(); ++i) {
     const MotionSpec& m = sc.motion[i];
     const std::string key = "motion." + std::to_string(i) + ".joint";
@@ -95,6 +97,14 @@ std::shared_ptr<MachineModel> load_machine(const Scenario& sc) {
       throw InputError(sc.file, line, key, "a joint that mimics no other (give the motion to " + source + ")",
                        m.joint + " follows " + source + " by its <mimic> in " + sc.machine_file);
     }
+    if (machine->joint_motion[j] || load_driven_spec[j]) {
+      throw InputError(sc.file, line, key, "one motion per joint", m.joint + " has two");
+    }
+    if (m.profile.load_driven()) {
+      // Follows a load: no prescribed motion, URDF limits are hard stops (machine_dynamics).
+      load_driven_spec[j] = &m.profile;
+      continue;
+    }
     machine->joint_motion[j].emplace(m.profile);
     const SourceRef& at = m.profile.source;
     const std::string profile_key = at.key.empty() ? "motion." + std::to_string(i) + ".profile" : at.key;
@@ -108,11 +118,24 @@ std::shared_ptr<MachineModel> load_machine(const Scenario& sc) {
   }
 
   // A link moves when a driven joint lies on its chain to the root (joints are in topological
-  // order: a child's joint comes after its parent's).
+  // order: a child's joint comes after its parent's). The load-driven joints are known before
+  // (MachineModel::driven), their laws and inertias are made after (the links they carry).
+  for (std::size_t j = 0; j < d.joints.size(); ++j)
+    if (load_driven_spec[j]) machine->joint_load[j].emplace();
   std::vector<int> carrier(links, -1);
   for (std::size_t j = 0; j < d.joints.size(); ++j) {
     const MachineJoint& joint = d.joints[j];
     carrier[joint.child_link] = machine->driven(j) ? static_cast<int>(j) : carrier[joint.parent_link];
+  }
+  for (std::size_t j = 0; j < d.joints.size(); ++j) {
+    if (!load_driven_spec[j]) continue;
+    std::vector<std::pair<int, int>> carried;  // (link, carrying joint: j or a mimic of j)
+    for (std::size_t l = 0; l < links; ++l) {
+      const int c = carrier[l];
+      if (c == static_cast<int>(j) || (c >= 0 && d.joints[c].mimic_of == static_cast<int>(j)))
+        carried.emplace_back(static_cast<int>(l), c);
+    }
+    machine->joint_load[j] = make_load_driven_joint(d, static_cast<int>(j), *load_driven_spec[j], carried);
   }
   for (std::size_t l = 0; l < links; ++l) {
     if (carrier[l] >= 0) {
@@ -153,6 +176,7 @@ void attach_contacts_and_machine(const Scenario& sc, Model& model, State& state,
   }
   if (machine) {
     machine->joint_state(0.0, state.machine_position, state.machine_velocity);
+    state.machine_force.assign(state.machine_position.size(), 0.0);
     model.machine = std::move(machine);
   }
 }

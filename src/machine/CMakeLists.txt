@@ -6,7 +6,8 @@ add_library(stemsim_machine STATIC
   machine_description.cpp
   urdf_xml_locator.cpp
   urdf_machine.cpp
-  motion_profile.cpp)
+  motion_profile.cpp
+  load_driven_joint.cpp)
 target_link_libraries(stemsim_machine
   PUBLIC stemsim_core
   PRIVATE assimp::assimp urdfdom::urdfdom_model PkgConfig::TINYXML)

@@ -2,6 +2,7 @@
 // A machine as a tree of rigid links joined by fixed, prismatic and revolute joints (URDF
 // kinematics, physics.md §4). Links carry their collision surfaces in the link frame. Pure
 // data plus forward kinematics; loading lives in urdf_machine.hpp.
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -18,10 +19,19 @@ struct LinkShape {
   Eigen::Isometry3d link_T_shape = Eigen::Isometry3d::Identity();  // shape frame in link frame
 };
 
+/// URDF <inertial>: mass and inertia of a link (used where a joint follows a load).
+struct LinkInertial {
+  double mass = 0.0;  // kg
+  Eigen::Isometry3d link_T_com = Eigen::Isometry3d::Identity();  // <origin>: centre of mass frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2 about the centre of mass, that frame
+};
+
 struct MachineLink {
   std::string name;
   std::vector<LinkShape> shapes;  // empty: a link without geometry (e.g. a frame)
   WeldedMesh mesh_in_link_frame;  // m, all shapes mapped into the link frame and appended
+  std::optional<LinkInertial> inertial;  // none without an <inertial> element
+  int inertial_line = 0;  // line of <inertial> in the URDF, else of <link> (messages)
 };
 
 enum class JointType { Fixed, Prismatic, Revolute };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "core/input_error.hpp"
 
@@ -61,6 +62,10 @@ MotionProfile::MotionProfile(const MotionProfileSpec& spec) : spec_(spec) {
     case Type::Ramp:
     case Type::Hold:
       break;
+    case Type::Force:
+    case Type::Spring:
+      // A load-driven joint has no prescribed motion (LoadDrivenLaw integrates it).
+      throw std::invalid_argument("MotionProfile: a force or spring profile prescribes no motion");
   }
 }
 
@@ -85,6 +90,8 @@ double MotionProfile::position(double t) const {
       return crank_x(spec_.phase + omega * tau) - crank_x(spec_.phase);
     }
     case Type::Hold:
+    case Type::Force:
+    case Type::Spring:
       return 0.0;
   }
   return 0.0;
@@ -109,6 +116,8 @@ double MotionProfile::velocity(double t) const {
       return crank_dx_dtheta(spec_.phase + omega * tau) * omega;
     }
     case Type::Hold:
+    case Type::Force:
+    case Type::Spring:
       return 0.0;
   }
   return 0.0;
@@ -124,6 +133,8 @@ double MotionProfile::duration_hint() const {
       return spec_.rpm > 0.0 ? spec_.start_time + 60.0 / spec_.rpm : 0.0;
     case Type::Ramp:
     case Type::Hold:
+    case Type::Force:
+    case Type::Spring:
       return 0.0;
   }
   return 0.0;
@@ -156,6 +167,8 @@ MotionProfile::Range MotionProfile::position_range(double t_end) const {
     }
     case Type::Ramp:
     case Type::Hold:
+    case Type::Force:
+    case Type::Spring:
       break;
   }
   Range r;

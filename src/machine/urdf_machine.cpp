@@ -109,6 +109,17 @@ MachineLink convert_link(const urdf::Link& link, const Context& ctx) {
     append_mesh(out.mesh_in_link_frame, transformed(shape.mesh, shape.link_T_shape));
     out.shapes.push_back(std::move(shape));
   }
+  out.inertial_line = ctx.locator.link_child_line(link.name, "inertial");
+  if (link.inertial) {
+    const urdf::Inertial& in = *link.inertial;
+    LinkInertial inertial;
+    inertial.mass = in.mass;
+    inertial.link_T_com = to_isometry(in.origin);
+    inertial.inertia << in.ixx, in.ixy, in.ixz,  //
+        in.ixy, in.iyy, in.iyz,                   //
+        in.ixz, in.iyz, in.izz;
+    out.inertial = inertial;
+  }
   return out;
 }
 

@@ -15,7 +15,8 @@ inline constexpr int kUrdfSphereSubdivisions = 3;
 
 /// Reads the URDF. Collision elements give each link's shapes (visual elements when a link has
 /// no collision element); <mesh> files via load_mesh with the URDF `scale`, <box>, <cylinder>,
-/// <sphere> tessellated. Joints: fixed, prismatic, revolute (continuous = revolute with
+/// <sphere> tessellated. <inertial> (mass, origin, inertia) is kept per link as given
+/// (checked where a load-driven joint needs it: load_driven_joint.hpp). Joints: fixed, prismatic, revolute (continuous = revolute with
 /// infinite limits); axes normalised. Links and joints ordered root first, parents before
 /// children (siblings by joint name).
 /// Errors throw InputError(urdf, line, element, expected, got), e.g. key

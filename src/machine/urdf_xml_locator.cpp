@@ -124,6 +124,13 @@ int UrdfXmlLocator::joint_child_line(const std::string& joint, const std::string
   return c != nullptr ? c->Row() : e->Row();
 }
 
+int UrdfXmlLocator::link_child_line(const std::string& link, const std::string& child) const {
+  const TiXmlElement* e = doc_->named("link", link);
+  if (e == nullptr) return 0;
+  const TiXmlElement* c = e->FirstChildElement(child.c_str());
+  return c != nullptr ? c->Row() : e->Row();
+}
+
 int UrdfXmlLocator::geometry_line(const std::string& link, const std::string& element,
                                   int index) const {
   const TiXmlElement* l = doc_->named("link", link);

@@ -19,6 +19,8 @@ class UrdfXmlLocator {
   int joint_line(const std::string& joint) const;
   /// Line of a joint's child element (e.g. "axis"), else of the joint.
   int joint_child_line(const std::string& joint, const std::string& child) const;
+  /// Line of a link's child element (e.g. "inertial"), else of the link.
+  int link_child_line(const std::string& link, const std::string& child) const;
   /// Line of the geometry shape (<mesh>, <box>, ...) inside the index-th <collision> or
   /// <visual> (`element`) of a link, else of the link.
   int geometry_line(const std::string& link, const std::string& element, int index) const;

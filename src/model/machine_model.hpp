@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geometry/triangle_mesh.hpp"
+#include "machine/load_driven_joint.hpp"
 #include "machine/machine_description.hpp"
 #include "machine/motion_profile.hpp"
 
@@ -15,6 +16,9 @@ namespace stemsim {
 struct MachineModel {
   MachineDescription description;
   std::vector<std::optional<MotionProfile>> joint_motion;  // per joint; none = held at 0 (or mimic)
+  // Per joint: the law and inertia of a joint that follows a load (README "Load-driven
+  // joints"); its position and velocity are State's, integrated by src/sim/machine_dynamics.
+  std::vector<std::optional<LoadDrivenJoint>> joint_load;
   std::vector<std::shared_ptr<const TriangleMesh>> link_mesh;  // per link, link frame; may be null
   std::vector<int> link_partner;   // per link: index of its material in the contact matrix
   std::vector<std::string> link_material;  // per link: material name
@@ -23,13 +27,17 @@ struct MachineModel {
   std::vector<int> moving_link_joint;  // per moving link: the driven joint that carries it
 
   /// Joint positions and velocities at time t (m or rad, m/s or rad/s), indexed like joints.
+  /// A load-driven joint keeps the q and qdot it has (its dynamics set them; 0 when q is
+  /// new), prescribed joints follow their profiles, the others are held at 0.
   void joint_state(double t, std::vector<double>& q, std::vector<double>& qdot) const {
-    q.assign(description.joints.size(), 0.0);
-    qdot.assign(description.joints.size(), 0.0);
-    for (std::size_t j = 0; j < joint_motion.size(); ++j) {
-      if (!joint_motion[j]) continue;
-      q[j] = joint_motion[j]->position(t);
-      qdot[j] = joint_motion[j]->velocity(t);
+    const std::size_t n = description.joints.size();
+    q.resize(n, 0.0);
+    qdot.resize(n, 0.0);
+    for (std::size_t j = 0; j < n; ++j) {
+      if (load_driven(j)) continue;
+      const bool prescribed = j < joint_motion.size() && joint_motion[j].has_value();
+      q[j] = prescribed ? joint_motion[j]->position(t) : 0.0;
+      qdot[j] = prescribed ? joint_motion[j]->velocity(t) : 0.0;
     }
     // URDF mimics follow their (resolved) source joint, which mimics none.
     for (std::size_t j = 0; j < description.joints.size(); ++j) {
@@ -39,10 +47,13 @@ struct MachineModel {
       qdot[j] = joint.mimic_multiplier * qdot[joint.mimic_of];
     }
   }
-  /// True when joint j moves: it has a motion, or mimics a joint that has one.
+  /// True when joint j follows a load (not through a mimic).
+  bool load_driven(std::size_t j) const { return j < joint_load.size() && joint_load[j].has_value(); }
+  /// True when joint j moves: it has a motion or follows a load, or mimics a joint that does.
   bool driven(std::size_t j) const {
     const int source = description.joints[j].mimic_of;
-    return joint_motion[j].has_value() || (source >= 0 && joint_motion[source].has_value());
+    auto moves = [&](std::size_t i) { return joint_motion[i].has_value() || load_driven(i); };
+    return moves(j) || (source >= 0 && moves(static_cast<std::size_t>(source)));
   }
 };
 

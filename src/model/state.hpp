@@ -50,6 +50,9 @@ struct State {
   // Machine joints (indexed like the machine's driven joints).
   std::vector<double> machine_position;  // m or rad
   std::vector<double> machine_velocity;  // m/s or rad/s
+  // Generalized force on each load-driven joint at the last force evaluation (N or N m along
+  // +axis: its law, the stems' load, gravity on its links), for the next half kick; 0 elsewhere.
+  std::vector<double> machine_force;
   // Clock of the machine motions (s): advances with `time` while motions run; a phase that
   // holds them (settle, relaxation) stops it and the machine stands still (velocity 0).
   double motion_time = 0.0;

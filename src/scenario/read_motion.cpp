@@ -12,7 +12,8 @@ MotionProfileSpec read_profile(const YamlValue& value, const std::filesystem::pa
   const YamlMap m = value.map();
   MotionProfileSpec p;
   p.source = value.source();
-  const std::string type = m.required("type").choice({"ramp", "cycles", "table", "crank", "hold"});
+  const std::string type =
+      m.required("type").choice({"ramp", "cycles", "table", "crank", "hold", "force", "spring"});
   if (type == "ramp") {
     m.keys({"type", "velocity", "start_time"});
     p.type = Type::Ramp;
@@ -40,6 +41,20 @@ MotionProfileSpec read_profile(const YamlValue& value, const std::filesystem::pa
     p.rod = m.number("rod", Range::above(p.radius));
     p.rpm = m.number("rpm", Range::positive());
     p.phase = m.number_or("phase", Range::any(), 0.0);
+  } else if (type == "force") {
+    // A load-driven joint (README "Load-driven joints"): a constant force along +axis.
+    m.keys({"type", "force"});
+    p.type = Type::Force;
+    p.force = m.number("force", Range::any());  // numbers are finite (YamlValue::number)
+    return p;
+  } else if (type == "spring") {
+    // A load-driven joint: force = preload - k q - damping qdot along +axis.
+    m.keys({"type", "k", "damping", "preload"});
+    p.type = Type::Spring;
+    p.k = m.number("k", Range::non_negative());
+    p.damping = m.number_or("damping", Range::non_negative(), 0.0);
+    p.preload = m.number_or("preload", Range::any(), 0.0);
+    return p;
   } else {
     m.keys({"type"});
     p.type = Type::Hold;

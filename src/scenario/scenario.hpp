@@ -195,8 +195,11 @@ struct StemGroupSpec {
 
 // ---------------------------------------------------------------- machines
 struct MotionProfileSpec {
-  enum class Type { Ramp, Cycles, Table, Crank, Hold };
+  // Ramp .. Hold prescribe the joint's motion (MotionProfile); Force and Spring make it
+  // follow a load (LoadDrivenLaw, README "Load-driven joints").
+  enum class Type { Ramp, Cycles, Table, Crank, Hold, Force, Spring };
   Type type = Type::Ramp;
+  bool load_driven() const { return type == Type::Force || type == Type::Spring; }
   double velocity = 0.0;            // ramp, cycles: m/s or rad/s along the joint axis
   std::vector<double> amplitudes;   // cycles: peak displacements (magnitude), each then back to 0
   double start_time = 0.0;          // s, before which the joint holds its start position
@@ -204,6 +207,11 @@ struct MotionProfileSpec {
   std::vector<double> table_time, table_position;  // filled when the CSV is read
   double radius = 0.0, rod = 0.0, rpm = 0.0;        // crank: m, m, rev/min
   double phase = 0.0;               // crank: initial crank angle, rad
+  // Load-driven joints, force along +axis (N; N m for a revolute joint):
+  double force = 0.0;               // force: constant (a cylinder at set pressure)
+  double k = 0.0;                   // spring: N/m or N m/rad, >= 0
+  double damping = 0.0;             // spring: N s/m or N m s/rad, >= 0
+  double preload = 0.0;             // spring: force at q = 0; joint force = preload - k q - damping qdot
   SourceRef source;
 };
 

@@ -3,6 +3,7 @@ add_library(stemsim_sim STATIC
   body_forces.cpp
   integrator.cpp
   joint_forces.cpp
+  machine_dynamics.cpp
   model_builder.cpp
   simulation.cpp
   stable_time_step.cpp

@@ -5,6 +5,7 @@
 
 #include "sim/body_forces.hpp"
 #include "sim/integrator.hpp"
+#include "sim/machine_dynamics.hpp"
 
 namespace stemsim {
 
@@ -98,6 +99,9 @@ void Simulation::compute_forces(double dt) {
     e.external_work += p.external * dt;
     e.dissipated_damping += p.damping * dt;
   });
+  // Load-driven machine joints: their law, the stems' load on their links at this pose,
+  // gravity (machine_dynamics.hpp). The stems' ledger books the machine's work as external.
+  if (contacts_) load_driven_forces(m, s, contacts_->link_loads(), contacts_->link_poses());
 }
 
 void Simulation::step() {
@@ -105,7 +109,9 @@ void Simulation::step() {
   const double dt = m.time_step;
   timer_.time(Stage::Integrate, [&] {
     kick(m, state_, 0.5 * dt);
+    kick_machine(m, state_, 0.5 * dt);
     drift(m, state_, dt);
+    drift_machine(m, state_, dt);
   });
   state_.time += dt;
   if (state_.motions_running) state_.motion_time += dt;
@@ -113,6 +119,7 @@ void Simulation::step() {
   compute_forces(dt);
   timer_.time(Stage::Integrate, [&] {
     kick(m, state_, 0.5 * dt);
+    kick_machine(m, state_, 0.5 * dt);
     state_.energy.kinetic = kinetic_energy(m, state_);
   });
   timer_.time(Stage::History, [&] {

@@ -34,7 +34,8 @@ class Simulation {
   ~Simulation();
 
   /// Advances one time step (velocity Verlet):
-  /// kick-drift, machine, broadphase, narrowphase, joints, body forces, kick, history.
+  /// kick-drift (stems and load-driven joints), machine, broadphase, narrowphase, joints, body
+  /// forces, load-driven joint forces, kick, history.
   void step();
 
   /// Runs or holds the machine motions from the next step on (phases: State::motion_time).

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "model/machine_model.hpp"
+
 namespace stemsim {
 
 double critical_time_step(const Model& model, const std::vector<double>& contact_stiffness,
@@ -37,8 +39,15 @@ double critical_time_step(const Model& model, const std::vector<double>& contact
     }
     lambda_max = std::max(lambda_max, l);
   }
-  if (lambda_max <= 0.0) return std::numeric_limits<double>::infinity();
-  return 2.0 / std::sqrt(lambda_max);
+  double limit = lambda_max > 0.0 ? 2.0 / std::sqrt(lambda_max)
+                                   : std::numeric_limits<double>::infinity();
+  // A load-driven joint's own spring-damper on the inertia it carries (the stems' contacts
+  // on it are not included: a link much heavier than a segment is bounded by the segments').
+  if (model.machine) {
+    for (const auto& joint : model.machine->joint_load)
+      if (joint) limit = std::min(limit, joint->law.stable_step(joint->inertia));
+  }
+  return limit;
 }
 
 }  // namespace stemsim

@@ -35,7 +35,7 @@ MachineJoint joint(std::string name, JointType type, int parent, int child,
 /// base -> arm (revolute about z, at (1, 0, 0)) -> slider (prismatic along x, 0.5 out).
 MachineDescription arm_with_slider() {
   MachineDescription m;
-  for (const char* name : {"base", "arm", "slider"}) m.links.push_back(MachineLink{name, {}, {}});
+  for (const char* name : {"base", "arm", "slider"}) m.links.push_back(MachineLink{name, {}, {}, {}, 0});
   m.joints.push_back(joint("hinge", JointType::Revolute, 0, 1, pose(Vec3(1, 0, 0)), Vec3::UnitZ()));
   m.joints.push_back(
       joint("extend", JointType::Prismatic, 1, 2, pose(Vec3(0.5, 0, 0)), Vec3::UnitX()));
@@ -61,7 +61,7 @@ TEST(LinkPoses, RevoluteThenPrismaticMatchHandComputedPoses) {
 
 TEST(LinkPoses, AxisIsInTheRotatedJointFrameAndFixedJointsIgnoreTheirPosition) {
   MachineDescription m;
-  for (const char* name : {"base", "a", "b"}) m.links.push_back(MachineLink{name, {}, {}});
+  for (const char* name : {"base", "a", "b"}) m.links.push_back(MachineLink{name, {}, {}, {}, 0});
   // Joint frame turned a quarter about y: its z axis is world +x.
   m.joints.push_back(joint("slide", JointType::Prismatic, 0, 1,
                            pose(Vec3(0, 1, 0), rot(std::numbers::pi / 2, Vec3::UnitY())),
@@ -79,7 +79,7 @@ TEST(LinkPoses, AxisIsInTheRotatedJointFrameAndFixedJointsIgnoreTheirPosition) {
 TEST(LinkVelocities, EqualFiniteDifferencesOfLinkPoses) {
   // A chain with rotated joint frames, two revolute and two prismatic joints.
   MachineDescription m;
-  for (int i = 0; i < 5; ++i) m.links.push_back(MachineLink{fmt::format("l{}", i), {}, {}});
+  for (int i = 0; i < 5; ++i) m.links.push_back(MachineLink{fmt::format("l{}", i), {}, {}, {}, 0});
   m.joints.push_back(joint("j0", JointType::Revolute, 0, 1,
                            pose(Vec3(0.1, 0.2, 0.3), rot(0.4, Vec3(1, 1, 0).normalized())),
                            Vec3(0, 1, 1)));
