@@ -26,6 +26,17 @@ double generalized(const MachineDescription& d, int joint, std::span<const Eigen
   return (torque_about_x + (x - origin).cross(force)).dot(axis);
 }
 
+/// Mimics of load-driven joints follow their source's new q and qdot (the contact stage sets
+/// them too, at the pose it evaluates; this keeps the state whole between).
+void follow_mimics(const MachineModel& m, State& state) {
+  for (std::size_t j = 0; j < m.description.joints.size(); ++j) {
+    const MachineJoint& joint = m.description.joints[j];
+    if (joint.mimic_of < 0 || !m.load_driven(static_cast<std::size_t>(joint.mimic_of))) continue;
+    state.machine_position[j] = joint.mimic_multiplier * state.machine_position[joint.mimic_of] + joint.mimic_offset;
+    state.machine_velocity[j] = joint.mimic_multiplier * state.machine_velocity[joint.mimic_of];
+  }
+}
+
 }  // namespace
 
 void kick_machine(const Model& model, State& state, double h) {
@@ -40,6 +51,7 @@ void kick_machine(const Model& model, State& state, double h) {
     state.machine_velocity[j] += h * state.machine_force[j] / m.joint_load[j]->inertia;
     stop_velocity(*m.joint_load[j], state.machine_position[j], state.machine_velocity[j]);
   }
+  follow_mimics(m, state);
 }
 
 void drift_machine(const Model& model, State& state, double dt) {
@@ -54,6 +66,7 @@ void drift_machine(const Model& model, State& state, double dt) {
     if (q > joint.upper) q = joint.upper;
     stop_velocity(joint, q, state.machine_velocity[j]);
   }
+  follow_mimics(m, state);
 }
 
 void load_driven_forces(const Model& model, State& state, std::span<const LinkLoad> loads,

@@ -5,7 +5,8 @@
 // Free plate (the straw lies 0.5 m below, no contact): references from the closed-form motion
 // of a mass m: q = F t^2 / (2 m) (Verlet is exact for a constant force), the harmonic
 // oscillator's period 2 pi sqrt(m/k) and energy, the damped oscillator's decay exp(-zeta
-// omega t). Pressed bed: the plate comes to rest where the load cell carries the spring (or
+// omega t); a hinge's inertia about its axis (parallel axes) and gravity's torque; a mimic's
+// inertia times its multiplier squared; hard stops, held motions, the stable-step term. Pressed bed: the plate comes to rest where the load cell carries the spring (or
 // the force) and the plate's weight.
 #include <gtest/gtest.h>
 
@@ -70,6 +71,93 @@ TEST_F(LoadDrivenJoint, ConstantForceMovesTheMassAsFtSquaredOverTwoM) {
     ASSERT_EQ(machine.moving_links.size(), 1u);
     EXPECT_EQ(machine.moving_links[0], top);
   }
+}
+
+TEST_F(LoadDrivenJoint, RevoluteJointTurnsWithTheInertiaAboutItsAxisAndTheTorqueOfGravity) {
+  // An arm on a hinge about z: centre of mass 0.1 m out along x, I_zz 0.01 kg m^2 about it
+  // (turned by the <inertial> origin's rpy about z, which leaves I_zz), mass 2 kg: I = 0.01 +
+  // 2 * 0.1^2 = 0.03 kg m^2 about the hinge.
+  const std::string urdf = R"(<?xml version="1.0"?>
+<robot name="hinge">
+  <link name="base"/>
+  <link name="arm">
+    <inertial>
+      <origin xyz="0.1 0 0" rpy="0 0 0.7"/>
+      <mass value="2"/>
+      <inertia ixx="0.004" iyy="0.005" izz="0.01" ixy="0" ixz="0" iyz="0"/>
+    </inertial>
+  </link>
+  <joint name="hinge" type="continuous">
+    <parent link="base"/>
+    <child link="arm"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+</robot>
+)";
+  const double inertia = 0.01 + 2.0 * 0.1 * 0.1;
+  LoadDrivenRig rig;
+  rig.joint = "hinge";
+  const auto urdf_file = dir_.write("hinge.urdf", urdf);
+  for (const double g : {0.0, -9.81}) {
+    rig.profile = "{type: force, force: 0.3}";  // N m
+    rig.gravity = fmt::format("[0, {}, 0]", g);  // along y: a torque -0.1 m x 2 kg x g about z
+    const auto yaml = dir_.write("hinge.yaml", load_driven_scenario(rig, urdf_file.string()));
+    BuiltScenario built = build_scenario(read_scenario(yaml));
+    const int hinge = built.model->machine->description.find_joint("hinge");
+    EXPECT_DOUBLE_EQ(built.model->machine->joint_load[hinge]->inertia, inertia);
+    Simulation sim(built.model, std::move(built.state));
+    const double dt = sim.model().time_step;
+    const double alpha = (0.3 + 0.1 * 2.0 * g) / inertia;  // rad/s^2 at the start
+    sim.step();
+    EXPECT_NEAR(sim.state().machine_position[hinge], 0.5 * alpha * dt * dt,
+                1e-12 * std::abs(alpha) * dt * dt) << "g " << g;
+    if (g == 0.0) {
+      for (int n = 1; n < 1000; ++n) sim.step();
+      const double t = sim.state().time;
+      EXPECT_NEAR(sim.state().machine_position[hinge], 0.5 * alpha * t * t, 1e-9 * alpha * t * t);
+    }
+  }
+}
+
+TEST_F(LoadDrivenJoint, MimicsFollowAndAddTheirInertiaTimesTheMultiplierSquared) {
+  // slide (1 kg) follows a constant force; jaw (3 kg) mimics it with multiplier -2, offset 1 mm:
+  // generalized inertia 1 + (-2)^2 3 = 13 kg, and the jaw's weight (gravity along jaw's axis
+  // x) pulls the slide by -2 m_jaw g. Limits without lower/upper (0, 0) are no stops.
+  const std::string urdf = R"(<?xml version="1.0"?>
+<robot name="mimic">
+  <link name="base"/>
+  <link name="slide"><inertial><mass value="1"/><inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="jaw"><inertial><mass value="3"/><inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="slide_joint" type="prismatic">
+    <parent link="base"/><child link="slide"/><axis xyz="0 0 1"/>
+    <limit effort="1" velocity="1"/>
+  </joint>
+  <joint name="jaw_joint" type="prismatic">
+    <parent link="base"/><child link="jaw"/><axis xyz="1 0 0"/>
+    <limit effort="1" velocity="1"/>
+    <mimic joint="slide_joint" multiplier="-2" offset="0.001"/>
+  </joint>
+</robot>
+)";
+  LoadDrivenRig rig;
+  rig.joint = "slide_joint";
+  rig.profile = "{type: force, force: 26}";
+  rig.gravity = "[0.5, 0, 0]";
+  const auto urdf_file = dir_.write("mimic.urdf", urdf);
+  const auto yaml = dir_.write("mimic.yaml", load_driven_scenario(rig, urdf_file.string()));
+  BuiltScenario built = build_scenario(read_scenario(yaml));
+  const MachineModel& machine = *built.model->machine;
+  const int slide = machine.description.find_joint("slide_joint");
+  const int jaw = machine.description.find_joint("jaw_joint");
+  EXPECT_DOUBLE_EQ(machine.joint_load[slide]->inertia, 13.0);
+  EXPECT_EQ(machine.moving_links.size(), 2u);  // both are load cells
+  Simulation sim(built.model, std::move(built.state));
+  const double a = (26.0 - 2.0 * 3.0 * 0.5) / 13.0;  // m/s^2
+  for (int n = 0; n < 1000; ++n) sim.step();
+  const double t = sim.state().time;
+  EXPECT_NEAR(sim.state().machine_position[slide], 0.5 * a * t * t, 1e-9 * a * t * t);
+  EXPECT_DOUBLE_EQ(sim.state().machine_position[jaw], -2.0 * sim.state().machine_position[slide] + 0.001);
+  EXPECT_DOUBLE_EQ(sim.state().machine_velocity[jaw], -2.0 * sim.state().machine_velocity[slide]);
 }
 
 TEST_F(LoadDrivenJoint, HardStopAtTheUrdfLimitAndHeldPhasesHoldTheJoint) {

@@ -16,7 +16,8 @@ struct LoadDrivenRig {
                          "<inertia ixx=\"1e-3\" iyy=\"1e-3\" izz=\"1e-3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
                          "</inertial>";             // of the top plate; "" for none
   std::string limit = "<limit lower=\"-0.0035\" upper=\"0.05\" effort=\"1e4\" velocity=\"1\"/>";
-  std::string profile = "{type: force, force: 2.0}";  // of top_plate_slide
+  std::string joint = "top_plate_slide";
+  std::string profile = "{type: force, force: 2.0}";  // of `joint`
   std::string gravity = "[0, 0, 0]";
   std::string time_step = "1.0e-5";                   // or auto
   double duration = 0.02;                             // s
@@ -73,7 +74,7 @@ inline std::string load_driven_scenario(const LoadDrivenRig& r, const std::strin
   return fmt::format(R"(name: load-driven-press
 machine: {}
 motion:
-  - joint: top_plate_slide
+  - joint: {}
     profile: {}
 materials:
   wheat:
@@ -96,7 +97,7 @@ output:
   every: {}
   vtk: false
 {})",
-                     urdf, r.profile, press, press, stems, r.duration, r.time_step, r.mass_scaling,
+                     urdf, r.joint, r.profile, press, press, stems, r.duration, r.time_step, r.mass_scaling,
                      r.gravity, r.every, r.output_extra);
 }
 
