@@ -13,6 +13,10 @@ motion:
   - joint: plunger_crank
     # Starts retracted (phase pi): the first charge arrives at t = 0.
     profile: {type: crank, radius: 0.0875, rod: 0.3, rpm: 93, phase: 3.141592653589793}
+  # The density control: a cylinder presses the tension rail down at a set force (N, along
+  # the joint's +z axis: negative presses down); the rail moves with its URDF inertial (2 kg).
+  - joint: rail_cylinder
+    profile: {type: force, force: -400}
 materials:
   wheat:
     wall_density: 1500

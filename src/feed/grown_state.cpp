@@ -39,6 +39,7 @@ State grow_state(const Model& old_model, const State& old, const Model& grown_mo
   s.step = old.step;
   s.machine_position = old.machine_position;
   s.machine_velocity = old.machine_velocity;
+  s.machine_force = old.machine_force;  // load-driven joints (recomputed with the new stems)
   s.motion_time = old.motion_time;
   s.motions_running = old.motions_running;
   s.phase_damping = old.phase_damping;
