@@ -16,9 +16,9 @@ meshes/bulk-plate.stl  pressing plate 218 x 218 x 10 mm, x, y in [-109, 109], z 
 meshes/baler-plunger.stl  square-baler plunger (machines/square-baler): 10 x 88 x 113 mm, x in
                      [-10, 0] (pressing face, normal +x, at x = 0), y in [-44, 44], z in
                      [-56.5, 56.5]; faces 1 x 8 x 8 grids.
-meshes/baler-rail.stl  tension rail: a prism along x, y in [-44, 44], its flat bottom (z = 0)
-                     from x = 60 to 200 mm, an entry ramp from (x 0, z 30) down to (x 60, z 0),
-                     top at z = 30; side faces split at the ramp's foot.
+meshes/baler-rail.stl  tension rail: a flat bar 199 x 88 x 10 mm, x in [1, 200] (1 mm behind its
+                     hinge at the link frame's origin), y in [-44, 44], z in [0, 10] (the
+                     pressing face at z = 0); faces 8 x 8 / 8 x 1 / 1 x 8 grids.
 Run from anywhere: /usr/bin/python3 scripts/make_meshes.py
 """
 import math
@@ -144,33 +144,6 @@ def box_solid(lo, hi, n=(1, 8, 8)):
     return tris
 
 
-def rail(length=200.0, ramp=60.0, height=30.0, half_width=44.0, n=8):
-    """Tension rail: x-z outline (0, h) -> (ramp, 0) -> (length, 0) -> (length, h), extruded
-    in y over [-w, w]. Outward normals; the ramp and bottom are grids across y."""
-    w = half_width
-    p = lambda x, y, z: np.array([x, y, z], float)
-    tris = []
-    # Every face is a grid of n across y and 1 along x or z, split at x = ramp, so the faces
-    # meet vertex to vertex (a closed mesh without T-junctions).
-    # Bottom, z = 0, normal -z: u = +y, v = +x.
-    tris += grid_face(p(ramp, -w, 0), p(0, 2 * w, 0), p(length - ramp, 0, 0), n, 1)
-    # Ramp from (0, h) down to (ramp, 0): u = +y, v = down the slope, normal -x -z.
-    tris += grid_face(p(0, -w, height), p(0, 2 * w, 0), p(ramp, 0, -height), n, 1)
-    # Top, z = h, normal +z, in two parts (over the ramp and over the flat): u = +x, v = +y.
-    tris += grid_face(p(0, -w, height), p(ramp, 0, 0), p(0, 2 * w, 0), 1, n)
-    tris += grid_face(p(ramp, -w, height), p(length - ramp, 0, 0), p(0, 2 * w, 0), 1, n)
-    # Back, x = length, normal +x: u = +y, v = +z.
-    tris += grid_face(p(length, -w, 0), p(0, 2 * w, 0), p(0, 0, height), n, 1)
-    # Sides y = -w (normal -y) and y = +w (normal +y): the outline (0, h), (ramp, 0),
-    # (length, 0), (length, h) with (ramp, h) on its top edge, in three triangles.
-    for y, sign in ((-w, -1), (w, 1)):
-        a, b, c, d = p(0, y, height), p(ramp, y, 0), p(length, y, 0), p(length, y, height)
-        e = p(ramp, y, height)
-        for t in [(a, e, b), (e, d, c), (e, c, b)]:  # these face +y
-            tris.append(t if sign > 0 else (t[0], t[2], t[1]))
-    return tris
-
-
 if __name__ == "__main__":
     out = ROOT / "meshes"
     out.mkdir(exist_ok=True)
@@ -179,5 +152,5 @@ if __name__ == "__main__":
     write_binary_stl(out / "bulk-box.stl", open_box())
     write_binary_stl(out / "bulk-plate.stl", pressing_plate())
     write_binary_stl(out / "baler-plunger.stl", box_solid((-10, -44, -56.5), (0, 44, 56.5)))
-    write_binary_stl(out / "baler-rail.stl", rail())
+    write_binary_stl(out / "baler-rail.stl", box_solid((1, -44, 0), (200, 44, 10), n=(8, 8, 1)))
     print("wrote the meshes in", out)

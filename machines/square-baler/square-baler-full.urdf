@@ -2,8 +2,8 @@
 <!-- Square baler at full scale (machines/README.md, README "Square baler"): square-baler.urdf
      with every length x 4: chamber
      0.36 m wide (y) and 0.46 m high (z) along +x, plunger stroke 0.7 m (crank radius 0.35 m),
-     the roof over the stroke, the tension rail (0.8 m, a 0.24 m entry ramp 0.12 m high)
-     narrowing the chamber by up to 0.12 m; the meshes at scale 0.004 (millimetres x 4).
+     the roof over the stroke, the tension rail (a 0.8 m bar hinged at the roof's end) narrowing the
+     chamber by up to 0.12 m at its end; the meshes at scale 0.004 (millimetres x 4).
      Plunger 300 kg, rail 30 kg (URDF inertial). -->
 <robot name="square-baler-full">
   <link name="floor">
@@ -28,7 +28,7 @@
     </collision>
   </link>
   <link name="tension_rail">
-    <inertial><mass value="30"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
+    <inertial><origin xyz="0.402 0 0.02"/><mass value="30"/><inertia ixx="1.6" iyy="1.6" izz="1.6" ixy="0" ixz="0" iyz="0"/></inertial>
     <collision>
       <geometry><mesh filename="../../meshes/baler-rail.stl" scale="0.004 0.004 0.004"/></geometry>
     </collision>
@@ -52,11 +52,11 @@
     <axis xyz="4 0 0"/>
     <limit lower="-0.004" upper="0.72" effort="100000" velocity="10"/>
   </joint>
-  <joint name="rail_cylinder" type="prismatic">
+  <joint name="rail_cylinder" type="revolute">
     <parent link="floor"/>
     <child link="tension_rail"/>
     <origin xyz="0.7 0 0.46" rpy="0 0 0"/>
-    <axis xyz="0 0 4"/>
-    <limit lower="-0.12" upper="0" effort="100000" velocity="10"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="0" upper="0.15" effort="100000" velocity="10"/>
   </joint>
 </robot>

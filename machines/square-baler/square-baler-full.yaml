@@ -8,6 +8,9 @@ machine: square-baler-full.urdf
 motion:
   - joint: plunger_crank
     profile: {type: crank, radius: 0.35, rod: 1.2, rpm: 93, phase: 3.141592653589793}
+  # The hinged tension rail pressed at its far end (0.8 m) by a cylinder of 12.8 kN: 10.24 kN m.
+  - joint: rail_cylinder
+    profile: {type: force, force: 10240}
 materials:
   wheat:
     wall_density: 1500

@@ -4,9 +4,10 @@
      +x; a plunger on a prismatic joint along +x driven by a slider-crank (scenario motion,
      stroke 2 r = 0.175 m, 1/4 of 0.7 m); a fixed roof over the plunger's stroke (the feed
      opening is the region where the charges appear, scenario feed:); and a tension rail over
-     the bale chamber on a prismatic joint along z, pressed down by a cylinder (scenario motion
-     {type: force}) so that it narrows the chamber by up to 30 mm and holds the bale by
-     friction. The floor and walls are URDF boxes, each its own link; the plunger and the rail
+     the bale chamber hinged at the roof's end, pressed down at its far end by a cylinder
+     (scenario motion {type: force} on the hinge: the cylinder's force x 0.2 m) so that it
+     narrows the chamber by up to 30 mm at its end and holds the bale by friction. The floor
+     and walls are URDF boxes, each its own link; the plunger and the rail
      are meshes in millimetres (scripts/make_meshes.py), hence scale 0.001. -->
 <robot name="square-baler">
   <!-- Root link, fixed: world frame. Floor top at z = 0, from x = -0.25 to 0.575 m. -->
@@ -35,10 +36,11 @@
       <geometry><mesh filename="../../meshes/baler-plunger.stl" scale="0.001 0.001 0.001"/></geometry>
     </collision>
   </link>
-  <!-- Tension rail 0.2 m long over the bale chamber: a 60 mm entry ramp 30 mm high, then flat;
-       its link frame at the ramp's start on the level of the flat bottom face. -->
+  <!-- Tension rail: a flat bar 0.2 m long, 88 mm wide, 10 mm thick, its pressing (bottom)
+       face at z = 0 of the link frame, from 1 mm behind the hinge (the link frame's origin)
+       to 0.2 m; 2 kg, centred on the bar (URDF inertial). -->
   <link name="tension_rail">
-    <inertial><mass value="2"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
+    <inertial><origin xyz="0.1005 0 0.005"/><mass value="2"/><inertia ixx="0.006667" iyy="0.006667" izz="0.006667" ixy="0" ixz="0" iyz="0"/></inertial>
     <collision>
       <geometry><mesh filename="../../meshes/baler-rail.stl" scale="0.001 0.001 0.001"/></geometry>
     </collision>
@@ -65,15 +67,14 @@
     <axis xyz="1 0 0"/>
     <limit lower="-0.001" upper="0.18" effort="100000" velocity="10"/>
   </joint>
-  <!-- At position 0 the rail's flat bottom is at the roof's height (z = 0.115, the chamber
-       at full height); pressed down (negative positions) it narrows the chamber, at most by
-       30 mm (lower limit; there the ramp starts level with the roof). The ramp starts at the end of the plunger's stroke, x = 0.175, and
-       reaches the flat bottom at x = 0.235; the rail ends at x = 0.375. -->
-  <joint name="rail_cylinder" type="prismatic">
+  <!-- The rail's hinge at the roof's end (x = 0.175, z = 0.115), axis +y: at angle 0 the rail
+       is level with the roof (the chamber at its full 0.115 m height); a positive angle turns
+       its far end down, at most 0.15 rad (30 mm narrower at x = 0.375). -->
+  <joint name="rail_cylinder" type="revolute">
     <parent link="floor"/>
     <child link="tension_rail"/>
     <origin xyz="0.175 0 0.115" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/>
-    <limit lower="-0.03" upper="0" effort="100000" velocity="10"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="0" upper="0.15" effort="100000" velocity="10"/>
   </joint>
 </robot>

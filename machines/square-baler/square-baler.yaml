@@ -2,21 +2,31 @@
 # (a small square baler's 0.36 x 0.46 m / 4), plunger stroke 0.175 m (0.7 m / 4) on a
 # slider-crank at the real 93 strokes/min, a charge of 30 wheat straws (80 mm, 1/4 of a 0.32 m
 # straw; D 3.5 mm, t 0.5 mm, 4 segments) fed every stroke while the plunger is retracted, and
-# the tension rail pressed down by a cylinder at a set force: the bale's density follows from
-# that force through the friction it makes the bale hold. Four strokes.
-# Mass scaling 1e4 (the time step it allows, 2e-5 s) with gravity 0.0981 m/s^2 (the stems
-# weigh 100 times their true weight): a demonstration of a baler's cycle within a laptop's
-# minutes, dynamic, not quasi-static (the quasi-static watch warns).
+# the hinged tension rail pressed down by a cylinder at a set force. Four strokes (2.58 s).
+# Mass scaling 1e3 (time step 6.9e-6 s, set by the contact law's stiffest slope at that mass)
+# with gravity 0.981 m/s^2 (the stems weigh 100 times their true weight).
+#
+# Measured (2026-12-17, session 9, Release, 1 thread, the automatic choice below 2048
+# segments): 375,601 steps in 108 s wall (77 s without the rail's motion), 27 s per stroke.
+# IT IS NOT YET A BALER, and its numbers are not results: the plunger meets stems 1000 times
+# heavier than straw at up to 0.85 m/s, the first stroke's peak force is an impact (19 kN at
+# 92 deg of crank, 43 % of the stem length damaged), and the stems it launches glide out of the
+# open chamber (friction decelerates them at mu g = 0.26 m/s^2): 88 of 120 stems have left by
+# stroke 4, the rail rests on its stop whatever its cylinder's force (160 and 320 N m give the
+# same run), the bale density does not rise stroke after stroke, and the energy balance error
+# is 0.71 (end contacts on steel, README "Square baler"). A baler whose charges stay in the
+# chamber needs mass scaling <= ~10 at this speed (10 times the steps: ~18 min on this machine).
 name: square-baler
 machine: square-baler.urdf
 motion:
   - joint: plunger_crank
     # Starts retracted (phase pi): the first charge arrives at t = 0.
     profile: {type: crank, radius: 0.0875, rod: 0.3, rpm: 93, phase: 3.141592653589793}
-  # The density control: a cylinder presses the tension rail down at a set force (N, along
-  # the joint's +z axis: negative presses down); the rail moves with its URDF inertial (2 kg).
+  # The density control: a cylinder presses the hinged tension rail's far end down with 800 N
+  # at 0.2 m from the hinge: a torque of 160 N m about the hinge's +y axis (positive turns the
+  # rail's end down); the rail turns with its URDF inertial (2 kg on the bar).
   - joint: rail_cylinder
-    profile: {type: force, force: -400}
+    profile: {type: force, force: 160}
 materials:
   wheat:
     wall_density: 1500
