@@ -140,6 +140,10 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
                        const Vec3& surface_local) {
     if (overlap <= 0.0 || q.count >= AxisQuadrature::kMaxPoints) return;
     AxisPoint& p = q.points[q.count++];
+    // Every field afresh: the quadrature's storage is reused from contact to contact, and a
+    // field left from an earlier one (an end point's end_stiffness, a stem cap's
+    // history_share) would turn this into a point of another kind.
+    p = AxisPoint{};
     p.weight = weight;
     p.overlap = overlap;
     p.normal = rot * normal_local;

@@ -186,3 +186,41 @@ TEST(MeshQuadrature, TwoRollersUnderOneSegmentGiveTwoRuns) {
 
 }  // namespace
 }  // namespace stemsim
+
+namespace stemsim {
+namespace {
+
+// The quadrature's storage is reused from contact to contact (one per thread in the contact
+// stage). A segment standing on its end makes an end-contact point (end_stiffness > 0); a
+// segment lying flat afterwards, evaluated into the same storage, must get ordinary points
+// only: before the fix, a point at the index the end point had used kept its end_stiffness
+// and became a point force of k_end (in a pushed charge: +0.24 J in one step, balance 0.75).
+TEST(MeshQuadrature, AReusedQuadratureCarriesNoEndPointIntoTheNextContact) {
+  const Model m = one_segment_model();
+  const TriangleMesh mesh = make_plate_mesh(kPlate, kPlate, 4, 4);
+  std::vector<int> all(mesh.triangle_count());
+  for (int t = 0; t < mesh.triangle_count(); ++t) all[t] = t;
+  const Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  const double along = 2.0 * kHalfLength;
+  AxisQuadrature q;
+  // Tilted 20 deg off vertical, its lower end 0.1 mm into the plate: an end contact.
+  const Vec3 up(std::sin(0.35), 0.0, std::cos(0.35));
+  const Vec3 foot(0.05, 0.05, kRadius - 1e-4);
+  mesh_quadrature(m, SegmentAxis{foot, up, along}, 0, mesh, pose, all, q);
+  int end_points = 0;
+  for (int i = 0; i < q.count; ++i) end_points += q.points[i].end_stiffness > 0.0;
+  ASSERT_EQ(end_points, 1);
+  const int first_count = q.count;
+  // Then lying flat 0.2 mm deep over the plate: more points, none of them an end point.
+  mesh_quadrature(m, SegmentAxis{Vec3(0.04, 0.05, kRadius - 2e-4), Vec3::UnitX(), along}, 0,
+                  mesh, pose, all, q);
+  ASSERT_GE(q.count, first_count);
+  for (int i = 0; i < q.count; ++i) {
+    EXPECT_EQ(q.points[i].end_stiffness, 0.0) << "point " << i;
+    EXPECT_EQ(q.points[i].history_share, 1.0) << "point " << i;
+    EXPECT_EQ(q.points[i].rigid_partner, 0.0) << "point " << i;
+  }
+}
+
+}  // namespace
+}  // namespace stemsim
