@@ -6,16 +6,17 @@
 # Mass scaling 1e3 (time step 6.9e-6 s, set by the contact law's stiffest slope at that mass)
 # with gravity 0.981 m/s^2 (the stems weigh 100 times their true weight).
 #
-# Measured (2026-12-17, session 9, Release, 1 thread, the automatic choice below 2048
-# segments): 375,601 steps in 108 s wall (77 s without the rail's motion), 27 s per stroke.
+# Measured (2026-12-17, session 9, Release): 375,601 steps; 162 s wall on 1 thread (the
+# automatic choice below 2048 segments; the first stroke, 30 stems: 25.5 s on 1 thread, 19.8 s
+# on 2, paired runs). Energy balance error 0.023; peak plunger force 0.9 / 1.3 / 1.1 / 0.7 kN
+# in strokes 1-4 (at 92-97 deg of crank), 29-38 % of the stem length damaged.
 # IT IS NOT YET A BALER, and its numbers are not results: the plunger meets stems 1000 times
-# heavier than straw at up to 0.85 m/s, the first stroke's peak force is an impact (19 kN at
-# 92 deg of crank, 43 % of the stem length damaged), and the stems it launches glide out of the
-# open chamber (friction decelerates them at mu g = 0.26 m/s^2): 88 of 120 stems have left by
-# stroke 4, the rail rests on its stop whatever its cylinder's force (160 and 320 N m give the
-# same run), the bale density does not rise stroke after stroke, and the energy balance error
-# is 0.71 (end contacts on steel, README "Square baler"). A baler whose charges stay in the
-# chamber needs mass scaling <= ~10 at this speed (10 times the steps: ~18 min on this machine).
+# heavier than straw at up to 0.85 m/s and launches them; friction decelerates them at only
+# mu g = 0.26 m/s^2, so they glide out of the open chamber (88 of 120 stems by stroke 4,
+# `ejected` per stroke), the rail rests on its stop whatever its cylinder's force, and the bale
+# density does not rise stroke after stroke (7.8, 4.7, 4.9, 4.4 kg/m^3). With true gravity
+# (friction 2.6 m/s^2, the stems' weight x 1000) a run takes over 10 minutes. A baler whose
+# charges stay in the chamber needs mass scaling <= ~10 at this speed (10 times the steps).
 name: square-baler
 machine: square-baler.urdf
 motion:
