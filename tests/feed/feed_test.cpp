@@ -89,10 +89,12 @@ TEST(FedCharge, ANewChargeOverlapsNoStemAlreadyThereAndKeepsItsStemsWhateverItAv
   // the radii (the region is only 28 mm high: the charges lie on each other).
   const std::size_t old_segments = one.model->segments.size();
   double closest_gap = 1e9;
-  const auto ends = [&](std::size_t i) {
+  // Vec3 values, not Eigen expressions: an expression would refer to `axis` after the lambda
+  // returned (a dangling reference that only a Debug build showed).
+  const auto ends = [&](std::size_t i) -> std::pair<Vec3, Vec3> {
     const Vec3 axis = both.state.orientation[i] * Vec3::UnitX();
-    return std::pair{both.state.position[i] - seg.half_length[i] * axis,
-                     both.state.position[i] + seg.half_length[i] * axis};
+    return {both.state.position[i] - seg.half_length[i] * axis,
+            both.state.position[i] + seg.half_length[i] * axis};
   };
   for (std::size_t i = old_segments; i < seg.size(); ++i) {
     for (std::size_t j = 0; j < old_segments; ++j) {
