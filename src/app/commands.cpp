@@ -48,9 +48,15 @@ int check_command(const CheckCommand& cmd) {
       }
     }
   }
-  fmt::print("  time step: {:.4g} s (stable limit {:.4g} s{}), duration {:.4g} s, {} steps\n",
-             m.time_step, m.time_step_limit, sc.simulation.auto_time_step ? ", auto" : "",
-             m.duration, static_cast<long long>(std::ceil(m.duration / m.time_step)));
+  if (m.adaptive_time_step)
+    fmt::print("  time step: adaptive, from the stiffness in use (at most {:.4g} s with every law at its "
+               "stiffest: stable limit {:.4g} s), duration {:.4g} s, at most {} steps at that step\n",
+               m.time_step, m.time_step_limit, m.duration,
+               static_cast<long long>(std::ceil(m.duration / m.time_step)));
+  else
+    fmt::print("  time step: {:.4g} s (stable limit {:.4g} s{}), duration {:.4g} s, {} steps\n",
+               m.time_step, m.time_step_limit, sc.simulation.auto_time_step ? ", auto" : "",
+               m.duration, static_cast<long long>(std::ceil(m.duration / m.time_step)));
   for (const PhaseSpec& p : sc.phases) {
     if (p.has_until)
       fmt::print("  phase '{}': until kinetic/elastic < {:.3g} (at most {:.4g} s), motions {}\n",

@@ -179,7 +179,7 @@ ValidationReport validate_fit(const ContactFit& fit, const ValidationOptions& o)
   std::size_t next = 0;
   const double end = sim.model().duration;
   while (next < t.size()) {
-    if (sim.state().time >= end - 0.5 * sim.model().time_step) {
+    if (sim.state().time >= end - 0.5 * sim.state().time_step) {
       for (; next < t.size(); ++next) r.simulated_force[next] = f_prev;
       break;
     }

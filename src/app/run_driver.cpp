@@ -280,7 +280,7 @@ nlohmann::json RunDriver::summary_document(double wall) const {
 }
 
 void RunDriver::feed_due_charges() {
-  const double tolerance = 0.5 * sim_->model().time_step;
+  const double tolerance = 0.5 * sim_->state().time_step;
   while (static_cast<int>(charges_.size()) < feed_->charges_due(sim_->state().motion_time, tolerance)) {
     const Model& old = sim_->model();
     const State& now = sim_->state();
@@ -310,7 +310,7 @@ std::string RunDriver::progress_label() const {
 
 void RunDriver::advance() {
   // Copies: a fed charge replaces the simulation and its model.
-  const double dt = sim_->model().time_step, output_every = sim_->model().output_every;
+  const double output_every = sim_->model().output_every;
   const double every = sc_.output.checkpoint_every;
   ProgressLine progress(!options_.quiet, phased_->latest_end(), sim_->state().time,
                         sim_->state().step);
@@ -332,6 +332,7 @@ void RunDriver::advance() {
         }
       }
     }
+    const double dt = sim_->state().time_step;  // the next step: a record at the nearest step
     if (sim_->state().time >= next_record_ - 0.5 * dt) {
       record();
       next_record_ += output_every;
@@ -351,9 +352,12 @@ void RunDriver::advance() {
 RunOutcome RunDriver::run() {
   const Model& m = sim_->model();
   if (!options_.quiet) {
-    fmt::print("stemsim {}: scenario '{}', {} stems, {} segments, time step {:.4g} s "
+    fmt::print("stemsim {}: scenario '{}', {} stems, {} segments, time step {} "
                "(stable limit {:.4g} s), {} thread(s) ({})\n",
-               STEMSIM_VERSION, sc_.name, m.stems.size(), m.segments.size(), m.time_step,
+               STEMSIM_VERSION, sc_.name, m.stems.size(), m.segments.size(),
+               m.adaptive_time_step
+                   ? fmt::format("adaptive, first {:.4g} s", sim_->state().time_step)
+                   : fmt::format("{:.4g} s", m.time_step),
                m.time_step_limit, threads_, thread_choice_.reason);
     if (resumed_)
       fmt::print("resuming from {} at t = {:.6g} s (step {})\n", options_.resume.string(),

@@ -77,8 +77,11 @@ Summary make_summary(const Scenario& sc, const Simulation& sim, const SensorLog&
   const State& s = sim.state();
   Summary out;
   out.scenario = sc.name;
-  out.time_step = m.time_step;
+  out.time_step = m.adaptive_time_step && s.step > 0 ? s.time / static_cast<double>(s.step) : m.time_step;
   out.time_step_limit = m.time_step_limit;
+  out.time_step_mode = m.adaptive_time_step ? "adaptive" : (sc.simulation.auto_time_step ? "auto" : "fixed");
+  out.time_step_min = s.shortest_step;
+  out.time_step_max = s.longest_step;
   out.steps = s.step;
   out.simulated_time = s.time;
   out.wall_time = wall_seconds;

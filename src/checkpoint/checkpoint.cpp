@@ -14,8 +14,9 @@ namespace stemsim {
 namespace {
 
 constexpr std::string_view kMagic = "STEMSIM-CHECKPOINT\n";
-constexpr std::uint32_t kFormatVersion = 3;  // 2: motion clock, phase damping, extra columns;
-                                             // 3: load-driven joint forces
+constexpr std::uint32_t kFormatVersion = 4;  // 2: motion clock, phase damping, extra columns;
+                                             // 3: load-driven joint forces; 4: the step
+                                             // length and its extremes (adaptive steps)
 
 nlohmann::json header_json(const CheckpointHeader& h) {
   return {{"stemsim_version", h.version},   {"scenario", h.scenario_name},
@@ -69,6 +70,8 @@ void put_state(BinaryWriter& w, const State& s) {
   w.put(s.motion_time);
   w.put<std::uint8_t>(s.motions_running ? 1 : 0);
   w.put(s.phase_damping);
+  w.tag("STEP");
+  for (const double v : {s.time_step, s.stable_limit_now, s.shortest_step, s.longest_step}) w.put(v);
   w.tag("ENER");
   const EnergyLedger& e = s.energy;
   for (const double v : {e.kinetic, e.elastic_joints, e.elastic_contacts, e.dissipated_damping,
@@ -100,6 +103,8 @@ void get_state(BinaryReader& r, State& s) {
   r.get(s.motion_time);
   s.motions_running = r.get<std::uint8_t>() != 0;
   r.get(s.phase_damping);
+  r.tag("STEP");
+  for (double* v : {&s.time_step, &s.stable_limit_now, &s.shortest_step, &s.longest_step}) r.get(*v);
   r.tag("ENER");
   EnergyLedger& e = s.energy;
   for (double* v : {&e.kinetic, &e.elastic_joints, &e.elastic_contacts, &e.dissipated_damping,

@@ -94,10 +94,14 @@ struct AxisQuadrature {
   /// m, the largest overlap along the axes (exact, not just at the quadrature nodes): the
   /// delta of the point laws (seed Eq. 1, 2). 0 when there is no contact.
   double deepest = 0.0;
+  /// Every point's normal is one plane's (a segment over a flat region of a mesh): the normals
+  /// do not turn as the segment moves, so the contact has no geometric stiffness.
+  bool constant_normal = false;
   void clear() {
     count = 0;
     run_count = 0;
     deepest = 0.0;
+    constant_normal = false;
   }
 };
 

@@ -329,6 +329,18 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
   centroid_b /= centroid_weight;
   normal.normalize();
   out.active = true;
+  out.stiffness = std::max(sums.stiffness, 0.0);
+  if (!q.constant_normal) {
+    // Geometric stiffness: a point's normal runs from the partner's axis (or mesh feature) at
+    // distance r to a's axis, so moving a sideways by u turns it by u / r and its force f sideways
+    // by f u / r (crossed straws, curved parts, edges): f / r, N/m, across the normal.
+    double geometric = 0.0;
+    for (int i = 0; i < q.count; ++i) {
+      const double r = (q.points[i].point_a - q.points[i].point_b).norm();
+      if (point_force[i] > 0.0 && r > 0.0) geometric += point_force[i] / r;
+    }
+    out.stiffness += geometric;
+  }
 
   // Normal damping c = 2 zeta sqrt(k_t m_eff) on the tangent stiffness; total never attractive.
   // A stem pair's ratio is the mean of both stems' laws (the same for either numbering).
@@ -361,6 +373,7 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
       // Cundall–Strack: k_t = ratio * k_n on the contact's tangent normal stiffness, damped
       // like the normal direction.
       const double k_t = pair.stiffness_ratio * std::max(sums.stiffness, 0.0);
+      out.stiffness = std::max(out.stiffness, k_t);
       const double c_t = 2.0 * zeta * std::sqrt(k_t * m_eff);
       *spring = carried;
       const SpringFriction fr =
@@ -370,8 +383,9 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
       out.tangential_energy = fr.stored_energy;
     } else {
       // Werner–Haff; automatic viscosity: the stiffest that stays stable explicitly,
-      // 0.1 m_eff / dt.
-      const double step = model.time_step > 0.0 ? model.time_step : 1e-6;
+      // 0.1 m_eff / dt, on the step being taken (adaptive steps vary).
+      const double step = state.time_step > 0.0 ? state.time_step
+                                                : (model.time_step > 0.0 ? model.time_step : 1e-6);
       const double gamma = pair.gamma_t > 0.0 ? pair.gamma_t : 0.1 * m_eff / step;
       const FrictionForce fr = werner_haff_friction(v_t, normal_total, pair.mu, gamma);
       force = fr.force;

@@ -43,6 +43,7 @@ struct ContactResult {
   double friction_power = 0.0;   // W, work rate of friction on the relative motion (spring
                                  // friction: its storage rate plus the dissipation)
   double tangential_energy = 0.0;  // J stored in the tangential spring
+  double stiffness = 0.0;  // N/m, the stiffest of the normal tangent and the tangential spring
 };
 
 struct ContactLaws {

@@ -183,7 +183,8 @@ ContactMatrix::ContactMatrix(const Scenario& sc, const Model& model,
   }
 }
 
-std::vector<double> ContactMatrix::max_contact_stiffness(const Model& model) const {
+template <class Stiffness>
+std::vector<double> ContactMatrix::per_segment(const Model& model, Stiffness stiffness) const {
   std::vector<double> k(model.segments.size(), 0.0);
   for (std::size_t s = 0; s < model.stems.size(); ++s) {
     const StemInfo& stem = model.stems[s];
@@ -195,20 +196,7 @@ std::vector<double> ContactMatrix::max_contact_stiffness(const Model& model) con
       for (std::size_t p = 0; p < partner_names_.size(); ++p) {
         const PairLaw& pl = law(static_cast<int>(s), static_cast<int>(p));
         if (!pl.law) continue;
-        // Tangent stiffness up to full flattening (d = R), over a contact along the whole
-        // segment; point laws at an overlap of R / 2.
-        const double stiffness = std::visit(
-            [&](const auto& law) -> double {
-              using L = std::decay_t<decltype(law)>;
-              if constexpr (std::is_same_v<L, PlasticLaw>) {
-                return std::max(law.curves(false).max_slope(R), law.curves(true).max_slope(R)) *
-                       length;
-              } else {
-                return law.slope(0.5 * R);
-              }
-            },
-            *pl.law);
-        worst = std::max(worst, stiffness);
+        worst = std::max(worst, std::visit([&](const auto& l) { return stiffness(l, R, length); }, *pl.law));
       }
       // A free end's end-contact law (contact/end_bearing.hpp), wherever any law acts.
       if (worst > 0.0 && model.segments.free_ends[seg] != 0)
@@ -217,6 +205,31 @@ std::vector<double> ContactMatrix::max_contact_stiffness(const Model& model) con
     }
   }
   return k;
+}
+
+std::vector<double> ContactMatrix::max_contact_stiffness(const Model& model) const {
+  // Tangent stiffness up to full flattening (d = R), over a contact along the whole segment;
+  // point laws at an overlap of R / 2.
+  return per_segment(model, [](const auto& law, double R, double length) -> double {
+    using L = std::decay_t<decltype(law)>;
+    if constexpr (std::is_same_v<L, PlasticLaw>) {
+      return std::max(law.curves(false).max_slope(R), law.curves(true).max_slope(R)) * length;
+    } else {
+      return law.slope(0.5 * R);
+    }
+  });
+}
+
+std::vector<double> ContactMatrix::touch_stiffness(const Model& model) const {
+  return per_segment(model, [](const auto& law, double R, double length) -> double {
+    using L = std::decay_t<decltype(law)>;
+    if constexpr (std::is_same_v<L, PlasticLaw>) {
+      return std::max(law.curves(false).virgin().max_slope(0.1 * R),
+                      law.curves(true).virgin().max_slope(0.1 * R)) * length;
+    } else {
+      return law.slope(0.1 * R);
+    }
+  });
 }
 
 }  // namespace stemsim

@@ -46,6 +46,7 @@ class DemContactStage final : public ContactStage {
   const std::vector<LinkLoad>& link_loads() const override { return link_loads_; }
   const std::vector<Eigen::Isometry3d>& link_poses() const override { return link_poses_; }
   double residual_deformation(const Model& model, const State& state, int station) const override;
+  const std::vector<double>& contact_lambda() const override { return contact_lambda_; }
   ContactHistory history() const override;
   void restore(const Model& model, State& state, const ContactHistory& history) override;
   void carry_stem_springs(const ContactHistory& history) override;
@@ -79,7 +80,9 @@ class DemContactStage final : public ContactStage {
   // flags, not 100-byte results).
   struct ContactForces {
     Vec3 force_a, torque_a, force_b, torque_b;  // N, N m (ContactResult)
+    double lambda;  // 1/s^2, stiffness x both bodies' mobility (adaptive steps)
   };
+  std::vector<double> contact_lambda_;  // per segment (ContactStage::contact_lambda)
   std::vector<std::uint8_t> active_;
   std::vector<ContactForces> forces_;
   // Per contact: the Cundall–Strack spring force it carries (N, world), kept across pair-list
@@ -324,6 +327,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
     const long blocks = (count + kPowerBlock - 1) / kPowerBlock;
     block_power_.assign(static_cast<std::size_t>(blocks), ContactPower{});
     const int threads = count >= 256 ? omp_get_max_threads() : 1;
+    const bool adaptive = model.adaptive_time_step;
     history_by_thread_.resize(std::max<std::size_t>(history_by_thread_.size(), threads));
     for (auto& h : history_by_thread_) h.items.clear();
     parallel_region(threads, [&] {
@@ -380,7 +384,14 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
           if (!r.active) continue;
           // 1: forces in forces_[k]; 2: active without force (nothing to gather).
           active_[k] = r.force_free ? 2 : 1;
-          if (!r.force_free) forces_[k] = {r.force_a, r.torque_a, r.force_b, r.torque_b};
+          if (!r.force_free) {
+            double lambda = 0.0;
+            if (adaptive) {
+              const auto& mobility = model.step_bounds.mobility;
+              lambda = r.stiffness * (mobility[a] + (link < 0 ? mobility[pairs[k].b] : 0.0));
+            }
+            forces_[k] = {r.force_a, r.torque_a, r.force_b, r.torque_b, lambda};
+          }
           ++sums.contact_count;
           sums.elastic_absorbed += r.elastic_power;
           sums.damping += r.damping_power;
@@ -416,18 +427,22 @@ void DemContactStage::report_pass_through(const Model& model, const State& state
                     "contact law can hold (time step {:.4g} s)",
                     state.time, stem, model.segments.index_in_stem[c.a],
                     machine_->description.links[c.link].name, 1e3 * model.segments.radius[c.a],
-                    model.time_step));
+                    state.time_step));
   }
 }
 
 void DemContactStage::gather(const Model& model, State& state, ContactPower& power) {
   const auto n = static_cast<long>(model.segments.size());
+  const bool adaptive = model.adaptive_time_step;
+  if (adaptive) contact_lambda_.resize(model.segments.size());
   parallel_for(n, [&](long s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    double lambda = 0.0;
     for (int e = seg_offsets_[s]; e < seg_offsets_[s + 1]; ++e) {
       const int k = seg_entries_[e] / 2;
       if (active_[k] != 1) continue;
       const ContactForces& r = forces_[k];
+      lambda += r.lambda;
       if (seg_entries_[e] % 2 == 0) {
         f += r.force_a;
         t += r.torque_a;
@@ -438,6 +453,7 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
     }
     state.force[s] += f;
     state.torque[s] += t;
+    if (adaptive) contact_lambda_[s] = lambda;
   });
   for (const ContactPower& b : block_power_) {
     power.elastic_energy += b.elastic_energy;

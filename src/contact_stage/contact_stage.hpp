@@ -52,6 +52,11 @@ class ContactStage {
   /// Residual deformation d_p (m) of a history station.
   virtual double residual_deformation(const Model& model, const State& state,
                                       int station) const = 0;
+  /// Adaptive steps (Model::adaptive_time_step): per segment, the sum over the contacts acting
+  /// on it at the last compute() of their stiffness (ContactResult::stiffness) times both
+  /// bodies' contact mobility (StepBounds::mobility; a machine part's is 0), 1/s^2. Empty
+  /// for a fixed step.
+  virtual const std::vector<double>& contact_lambda() const = 0;
 
   /// Checkpoints: the history the stage carries across steps (ContactHistory).
   virtual ContactHistory history() const = 0;

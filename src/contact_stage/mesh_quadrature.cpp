@@ -219,6 +219,7 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
         /*linear_overlap=*/true);
     // d is linear: its largest value is at an end of the contact (the point laws' delta).
     q.deepest = std::max(R - h0 - lo * slope, R - h0 - hi * slope);
+    q.constant_normal = true;
     run.last = q.count;
     if (q.count > 0) q.run_count = 1;
     for (int e = 0; e < 2; ++e) {

@@ -37,6 +37,10 @@ State grow_state(const Model& old_model, const State& old, const Model& grown_mo
   }
   s.time = old.time;
   s.step = old.step;
+  s.time_step = old.time_step;
+  s.stable_limit_now = old.stable_limit_now;
+  s.shortest_step = old.shortest_step;
+  s.longest_step = old.longest_step;
   s.machine_position = old.machine_position;
   s.machine_velocity = old.machine_velocity;
   s.machine_force = old.machine_force;  // load-driven joints (recomputed with the new stems)

@@ -20,9 +20,9 @@ nlohmann::json number_or_null(double x, bool valid) {
 
 }  // namespace
 
-StrokeRecord* StrokeLog::current(const Model& model, const State& state) {
+StrokeRecord* StrokeLog::current(const State& state) {
   // The same tolerance as the feed's: a charge due within half a step has arrived.
-  const int stroke = schedule_.charges_due(state.motion_time, 0.5 * model.time_step);
+  const int stroke = schedule_.charges_due(state.motion_time, 0.5 * state.time_step);
   if (stroke == 0) return nullptr;
   while (static_cast<int>(strokes_.size()) < stroke) {
     if (!strokes_.empty()) strokes_.back().end = state.time;
@@ -36,7 +36,7 @@ StrokeRecord* StrokeLog::current(const Model& model, const State& state) {
 
 void StrokeLog::observe(const Model& model, const State& state, const BulkMeter& meter,
                         const std::vector<Eigen::Isometry3d>& poses, const Vec3& link_force) {
-  StrokeRecord* r = current(model, state);
+  StrokeRecord* r = current(state);
   const double angle = schedule_.angle_from_retracted(state.motion_time);
   if (!r) {
     last_angle_ = angle;
@@ -81,7 +81,7 @@ void StrokeLog::observe(const Model& model, const State& state, const BulkMeter&
 
 void StrokeLog::sample(const Model& model, const State& state, const BulkMeter& meter,
                        const std::vector<Eigen::Isometry3d>& poses, const Vec3& link_force) {
-  StrokeRecord* r = current(model, state);
+  StrokeRecord* r = current(state);
   if (!r) return;
   r->angle_deg.push_back(schedule_.angle_from_retracted(state.motion_time) * kDegrees);
   r->force.push_back(-link_force.dot(meter.chamber_direction(model, poses)));

@@ -63,7 +63,7 @@ class StrokeLog {
   void restore(const nlohmann::json& saved);
 
  private:
-  StrokeRecord* current(const Model& model, const State& state);
+  StrokeRecord* current(const State& state);
 
   FeedSchedule schedule_;
   double area_ = 0.0;           // m^2

@@ -73,6 +73,15 @@ struct MaterialInfo {
   double bending_damage_factor = 1.0;  // joint bending stiffness factor at damaged locations
 };
 
+/// What bounds an adaptive step besides the contacts of the moment (sim/adaptive_step.hpp).
+struct StepBounds {
+  std::vector<double> joint_lambda;  // 1/s^2 per segment: Gershgorin sum of its joint springs
+  std::vector<double> mobility;      // 1/kg per segment: 1/m + h^2/I, a force at its end
+  std::vector<double> touch_lambda;  // 1/s^2 per segment: a contact that begins in one step
+  double machine_limit = 0.0;        // s: load-driven joints' own limit (+inf: none)
+  double safety_factor = 0.3;        // of the stable limit
+};
+
 struct Model {
   std::string name;
   SegmentParams segments;
@@ -90,6 +99,10 @@ struct Model {
   // Settings
   double time_step = 0.0;          // s
   double time_step_limit = 0.0;    // s, stable limit estimate
+  /// Adaptive steps (`time_step: adaptive`): each step from the stiffness in use, within
+  /// `step_bounds` (sim/adaptive_step.hpp); time_step is then the first step's ceiling.
+  bool adaptive_time_step = false;
+  StepBounds step_bounds;
   double duration = 0.0;           // s
   Vec3 gravity = Vec3::Zero();     // m/s^2
   double global_damping = 0.0;     // 1/s

@@ -29,6 +29,13 @@ struct EnergyLedger {
 struct State {
   double time = 0.0;   // s
   std::int64_t step = 0;
+  /// Length of the next step (s): Model::time_step, or with an adaptive step the one chosen
+  /// from the stiffness in use at the last force evaluation (sim/adaptive_step.hpp).
+  double time_step = 0.0;
+  /// Stable limit (s) of the state at the last force evaluation (adaptive steps; else 0), and
+  /// the shortest and longest step taken so far (s; 0 before the first).
+  double stable_limit_now = 0.0;
+  double shortest_step = 0.0, longest_step = 0.0;
 
   // Per segment (structure of arrays), world frame.
   std::vector<Vec3> position;          // m, centre

@@ -35,8 +35,10 @@ struct ExpectResult {
 struct Summary {
   std::string scenario;                   // scenario name
   std::string version = STEMSIM_VERSION;  // program version
-  double time_step = 0.0;                 // s, used
-  double time_step_limit = 0.0;           // s, estimated stable limit
+  double time_step = 0.0;                 // s, used (adaptive: the mean step)
+  double time_step_limit = 0.0;           // s, estimated stable limit (of the laws' stiffest state)
+  std::string time_step_mode = "auto";    // auto | fixed | adaptive
+  double time_step_min = 0.0, time_step_max = 0.0;  // s, shortest and longest step taken
   long long steps = 0;
   double simulated_time = 0.0;  // s
   double wall_time = 0.0;       // s

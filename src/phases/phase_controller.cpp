@@ -85,7 +85,7 @@ void PhaseController::restore(const nlohmann::json& j) {
 
 bool PhaseController::advance(const State& state) {
   if (finished()) return false;
-  const double half_step = 0.5 * time_step_;
+  const double half_step = 0.5 * step_of(state);
   const double t = state.time;
   if (t >= duration_ - half_step) {
     // The run's cap (simulation.duration) ends the phase and all later ones.

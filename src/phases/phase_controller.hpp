@@ -43,7 +43,7 @@ class PhaseController {
   bool finished() const { return current_ >= phases_.size(); }
   /// False once the run is over at `state` (finished, or at the run's cap).
   bool running(const State& state) const {
-    return !finished() && state.time < duration_ - 0.5 * time_step_;
+    return !finished() && state.time < duration_ - 0.5 * step_of(state);
   }
 
   /// The controller's progress (current phase, its start, the records and warnings so far)
@@ -69,6 +69,8 @@ class PhaseController {
 
   std::vector<PhaseSpec> phases_;
   double duration_, time_step_;
+  /// The step the state takes next (adaptive steps vary), else the model's.
+  double step_of(const State& state) const { return state.time_step > 0.0 ? state.time_step : time_step_; }
   std::size_t current_ = 0;
   double start_ = 0.0;
   std::vector<PhaseRecord> records_;

@@ -225,8 +225,10 @@ struct MotionSpec {
 struct SimulationSpec {
   double duration = 0.0;        // s (required)
   bool auto_time_step = true;
+  /// `time_step: adaptive`: every step's length follows the stiffness in use (sim/adaptive_step).
+  bool adaptive_time_step = false;
   double time_step = 0.0;       // s when not auto
-  double safety_factor = 0.3;   // of the stable limit, for auto
+  double safety_factor = 0.3;   // of the stable limit, for auto and adaptive
   double mass_scaling = 1.0;    // density factor
   Vec3 gravity = Vec3::Zero();  // m/s^2
   double global_damping = 0.0;  // 1/s

@@ -1,5 +1,6 @@
 # The time loop: building the model, the stable step, joint and body forces, integration.
 add_library(stemsim_sim STATIC
+  adaptive_step.cpp
   body_forces.cpp
   integrator.cpp
   joint_forces.cpp

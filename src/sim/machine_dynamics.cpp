@@ -97,7 +97,7 @@ void load_driven_forces(const Model& model, State& state, std::span<const LinkLo
           fmt::format("simulation became unstable at t = {:.6g} s: load-driven joint {} has "
                       "position {:.4g}, velocity {:.4g}, force {:.4g} (time step {:.4g} s, stable "
                       "limit {:.4g} s)",
-                      state.time, d.joints[j].name, q, qdot, Q, model.time_step,
+                      state.time, d.joints[j].name, q, qdot, Q, state.time_step,
                       model.time_step_limit));
     }
     state.machine_force[j] = Q;

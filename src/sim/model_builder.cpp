@@ -6,6 +6,7 @@
 
 #include "core/input_error.hpp"
 #include "stems/history_nodes.hpp"
+#include "contact_stage/contact_matrix.hpp"
 #include "sim/integrator.hpp"
 #include "sim/stable_time_step.hpp"
 #include "stems/stem_builder.hpp"
@@ -135,6 +136,19 @@ BuiltScenario build_model(const Scenario& sc, std::span<const FedCharge> charges
   attach_contacts_and_machine(sc, model, state, contact_stiffness);
 
   model.time_step_limit = critical_time_step(model, contact_stiffness);
+  if (sc.simulation.adaptive_time_step) {
+    StepBounds& b = model.step_bounds;
+    model.adaptive_time_step = true;
+    b.joint_lambda = joint_lambda(model);
+    b.mobility = contact_mobility(model);
+    const std::vector<double> touch =
+        model.contacts ? model.contacts->touch_stiffness(model) : std::vector<double>(model.segments.size(), 0.0);
+    b.touch_lambda.resize(model.segments.size());
+    // A contact beginning against another segment as mobile as this one (2 x its mobility).
+    for (std::size_t s = 0; s < touch.size(); ++s) b.touch_lambda[s] = 2.0 * touch[s] * b.mobility[s];
+    b.machine_limit = machine_time_step_limit(model);
+    b.safety_factor = sc.simulation.safety_factor;
+  }
   return built;
 }
 
@@ -143,7 +157,7 @@ BuiltScenario build_model(const Scenario& sc, std::span<const FedCharge> charges
 BuiltScenario build_scenario(const Scenario& sc, std::span<const FedCharge> charges) {
   BuiltScenario built = build_model(sc, charges);
   Model& model = *built.model;
-  if (sc.feed) {
+  if (sc.feed && !sc.simulation.adaptive_time_step) {
     // One time step for the whole run, whatever has been fed: the stable limit of the model
     // with every charge the run can get (their properties; where they lie does not matter).
     std::vector<FedCharge> all;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "sim/adaptive_step.hpp"
 #include "sim/body_forces.hpp"
 #include "sim/integrator.hpp"
 #include "sim/machine_dynamics.hpp"
@@ -38,6 +39,7 @@ Simulation::Simulation(std::shared_ptr<const Model> model, SimulationSnapshot sn
   const EnergyLedger carried = state_.energy;
   compute_forces(0.0);
   state_.energy = carried;
+  choose_next_step();
 }
 
 void Simulation::start() {
@@ -45,6 +47,22 @@ void Simulation::start() {
   compute_forces(0.0);
   state_.energy.kinetic = kinetic_energy(*model_, state_);
   state_.energy.initial_total = state_.energy.kinetic + state_.energy.elastic();
+  state_.time_step = 0.0;  // an adaptive first step from the state alone
+  choose_next_step();
+}
+
+void Simulation::choose_next_step() {
+  if (!model_->adaptive_time_step) {
+    state_.time_step = model_->time_step;
+    return;
+  }
+  static const std::vector<double> none;
+  const AdaptiveStep next = adaptive_time_step(model_->step_bounds,
+                                               contacts_ ? contacts_->contact_lambda() : none,
+                                               state_.time_step);
+  // Nothing bounds it (no spring, no contact law): the auto step.
+  state_.time_step = std::isfinite(next.step) ? next.step : model_->time_step;
+  state_.stable_limit_now = next.limit_now;
 }
 
 SimulationSnapshot Simulation::snapshot() const {
@@ -117,7 +135,9 @@ void Simulation::compute_forces(double dt) {
 
 void Simulation::step() {
   const Model& m = *model_;
-  const double dt = m.time_step;
+  const double dt = state_.time_step;
+  state_.shortest_step = state_.step == 0 || state_.shortest_step == 0.0 ? dt : std::min(state_.shortest_step, dt);
+  state_.longest_step = std::max(state_.longest_step, dt);
   timer_.time(Stage::Integrate, [&] {
     kick(m, state_, 0.5 * dt);
     kick_machine(m, state_, 0.5 * dt);
@@ -143,6 +163,7 @@ void Simulation::step() {
     // bending energy that frees is gone from the springs (physics.md §5, booked).
     state_.energy.dissipated_fracture += bending_energy_released(m, joint_results_, state_);
   });
+  choose_next_step();
   const EnergyLedger& e = state_.energy;
   if (!std::isfinite(e.kinetic)) check_finite();
   // Energy blow-up: far more kinetic energy than was ever put in (physics.md §5 balance).
@@ -153,7 +174,7 @@ void Simulation::step() {
         fmt::format("simulation became unstable at t = {:.6g} s: kinetic energy {:.4g} J exceeds "
                     "100 times the energy supplied ({:.4g} J); time step {:.4g} s, stable limit "
                     "{:.4g} s",
-                    state_.time, e.kinetic, supplied, model_->time_step, model_->time_step_limit));
+                    state_.time, e.kinetic, supplied, state_.time_step, model_->time_step_limit));
   }
 }
 
@@ -173,7 +194,7 @@ void Simulation::check_finite() const {
           state_.time, static_cast<int>(i),
           fmt::format("simulation became unstable at t = {:.6g} s: stem {} segment {} has a "
                       "non-finite position or velocity (time step {:.4g} s, stable limit {:.4g} s)",
-                      state_.time, stem, model_->segments.index_in_stem[i], model_->time_step,
+                      state_.time, stem, model_->segments.index_in_stem[i], state_.time_step,
                       model_->time_step_limit));
     }
   }

@@ -72,6 +72,8 @@ class Simulation {
   void compute_forces(double dt_for_energy);
   /// Forces at t of the initial state and the initial energy.
   void start();
+  /// state_.time_step for the next step: the model's, or the adaptive one (sim/adaptive_step).
+  void choose_next_step();
   void check_finite() const;
 
   std::shared_ptr<const Model> model_;

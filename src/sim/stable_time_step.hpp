@@ -6,14 +6,25 @@
 
 namespace stemsim {
 
-/// Critical time step 2 / omega_max of the velocity-Verlet scheme (s). omega_max^2 is bounded
-/// per segment by the sum over its springs of each spring's largest eigenvalue
-/// lambda = k (1/m_a + r_a^2/I_a + 1/m_b + r_b^2/I_b) (Gershgorin over spring blocks).
-/// `contact_stiffness[s]` (N/m) is the largest tangent stiffness a contact can reach on
-/// segment s; `contacts_per_segment` how many such contacts may act at once. The limit is
-/// also at most LoadDrivenLaw::stable_step of every load-driven machine joint (2/sqrt(k/m)
-/// for an undamped spring joint of inertia m).
+/// Per segment, the Gershgorin bound on omega^2 from its joint springs (1/s^2): the sum over
+/// its springs of each spring's largest eigenvalue
+/// lambda = k (1/m_a + r_a^2/I_a + 1/m_b + r_b^2/I_b).
+std::vector<double> joint_lambda(const Model& model);
+/// Per segment, 1/m + h^2/I (1/kg): how a force at the segment's end accelerates that point
+/// (h: half length, I: the transverse moment of inertia). A contact spring k between segments
+/// a and b adds k (mobility_a + mobility_b) to both rows of the bound; against a machine part
+/// k mobility_a.
+std::vector<double> contact_mobility(const Model& model);
+
+/// Critical time step 2 / omega_max of the velocity-Verlet scheme (s), with omega_max^2 the
+/// largest per-segment bound: joint_lambda plus `contacts_per_segment` contacts of
+/// `contact_stiffness[s]` (N/m, the largest tangent stiffness a contact can reach on segment
+/// s) times contact_mobility. The limit is also at most LoadDrivenLaw::stable_step of every
+/// load-driven machine joint (2/sqrt(k/m) for an undamped spring joint of inertia m).
 double critical_time_step(const Model& model, const std::vector<double>& contact_stiffness,
                           double contacts_per_segment = 2.0);
+
+/// LoadDrivenLaw::stable_step over the model's load-driven joints (s; +inf without any).
+double machine_time_step_limit(const Model& model);
 
 }  // namespace stemsim

@@ -2,7 +2,8 @@
 // (two crossed layers, 2240 segments, so every parallel loop of the step really runs on
 // several threads) with --threads 1 and --threads 2 gives bit-identical stems.csv and
 // sensors.csv, and the same energy figures in summary.json (sums over segments and contacts
-// are taken in a fixed order, not as per-thread partial sums).
+// are taken in a fixed order, not as per-thread partial sums), with the auto and the adaptive
+// step.
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
@@ -10,7 +11,9 @@
 namespace stemsim::test {
 namespace {
 
-TEST(ThreadDeterminism, OneAndTwoThreadsGiveBitIdenticalOutputs) {
+class ThreadDeterminism : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ThreadDeterminism, OneAndTwoThreadsGiveBitIdenticalOutputs) {
   TempDir dir("determinism");
   const std::string scenario = (data_dir() / "press-bed.yaml").string();
   // About 150 steps (5 under the sanitizers), a record every 30 (every step under the sanitizers): per-thread
@@ -23,7 +26,7 @@ TEST(ThreadDeterminism, OneAndTwoThreadsGiveBitIdenticalOutputs) {
     const CliResult r = run_stemsim_args(
         {"run", scenario, "--out", out, "--threads", std::to_string(threads), "--quiet", "--set",
          "simulation.duration=" + duration, "--set", "output.every=" + every, "--set",
-         "simulation.global_damping=5"});
+         "simulation.global_damping=5", "--set", std::string("simulation.time_step=") + GetParam()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     files[threads - 1][0] = read_text(dir / ("out" + std::to_string(threads)) / "stems.csv");
     files[threads - 1][1] = read_text(dir / ("out" + std::to_string(threads)) / "sensors.csv");
@@ -43,6 +46,10 @@ TEST(ThreadDeterminism, OneAndTwoThreadsGiveBitIdenticalOutputs) {
   const std::vector<double> fz = read_csv(dir / "out1" / "sensors.csv").column("top_plate.fz");
   EXPECT_GT(fz.back(), 1.0);  // N
 }
+
+// The fixed step and the adaptive one (its per-segment stiffness sums are gathered in a
+// fixed order and its step is a maximum over segments: the same steps for any thread count).
+INSTANTIATE_TEST_SUITE_P(TimeStep, ThreadDeterminism, ::testing::Values("auto", "adaptive"));
 
 }  // namespace
 }  // namespace stemsim::test
