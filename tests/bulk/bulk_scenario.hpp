@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "repo_paths.hpp"
+#include "wheat_material.hpp"
 
 namespace stemsim::test {
 
@@ -37,23 +38,12 @@ inline std::vector<std::string> csv_cells(const std::string& line) {
 }
 
 inline std::string bulk_scenario(const BulkBed& b) {
-  const std::string press = source_path("machines/plate-press").string();
   return fmt::format(R"(name: bulk-test
 machine: {}
 motion:
   - joint: plate_slide
     profile: {{type: ramp, velocity: {}}}
-materials:
-  wheat:
-    wall_density: 1500
-    youngs_modulus: 5.0e9
-    shear_modulus: 4.0e8
-    joint_damping: 0.05
-    contact:
-      steel: {{params: {}/wheat-steel.yaml}}
-      wheat: {{params: {}/wheat-wheat.yaml}}
-    friction: {{steel: 0.27, wheat: 0.23}}
-stems:
+{}stems:
   - material: wheat
     count: {}
     length: {}
@@ -73,8 +63,8 @@ stems:
   every: {}
   vtk: false
 {})",
-                     source_path("machines/bulk-box/bulk-box.urdf").string(), b.velocity, press,
-                     press, b.count, b.length, b.diameter, b.wall, b.segments, b.fill_top, b.orientation,
+                     source_path("machines/bulk-box/bulk-box.urdf").string(), b.velocity,
+                     wheat_materials_yaml(), b.count, b.length, b.diameter, b.wall, b.segments, b.fill_top, b.orientation,
                      b.phases.empty() ? "" : "phases:\n" + b.phases, b.bulk, b.mass_scaling,
                      (b.phases.empty() ? "  duration: 0.01\n" : "") + b.simulation_extra,
                      b.every, b.output_extra);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "repo_paths.hpp"
+#include "wheat_material.hpp"
 
 inline std::string crossed_bed_yaml(double duration, double checkpoint_every) {
   const std::string press = stemsim::test::source_path("machines/plate-press").string();
@@ -17,18 +18,8 @@ inline std::string crossed_bed_yaml(double duration, double checkpoint_every) {
     << R"(motion:
   - joint: top_plate_slide
     profile: {type: table, file: press.csv}
-materials:
-  wheat:
-    wall_density: 1500
-    youngs_modulus: 5.0e9
-    shear_modulus: 4.0e8
-    joint_damping: 0.05
-    contact:
-)"
-    << "      steel: {params: " << press << "/wheat-steel.yaml}\n"
-    << "      wheat: {params: " << press << "/wheat-wheat.yaml}\n"
-    << R"(    friction: {steel: 0.27, wheat: 0.23}
-stems:
+)" << stemsim::test::wheat_materials_yaml()
+    << R"(stems:
   - material: wheat
     count: 6
     length: 0.04

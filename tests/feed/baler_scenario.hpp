@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "repo_paths.hpp"
+#include "wheat_material.hpp"
 
 namespace stemsim::test {
 
@@ -28,17 +29,7 @@ machine: {8}
 motion:
   - joint: plunger_crank
     profile: {{type: crank, radius: 0.0875, rod: 0.3, rpm: {1}, phase: {2}}}
-materials:
-  wheat:
-    wall_density: 1500
-    youngs_modulus: 5.0e9
-    shear_modulus: 4.0e8
-    joint_damping: 0.05
-    contact:
-      steel: {{params: {0}/plate-press/wheat-steel.yaml}}
-      wheat: {{params: {0}/plate-press/wheat-wheat.yaml}}
-    friction: {{steel: 0.27, wheat: 0.23}}
-stems:
+{0}stems:
   - material: wheat
     count: 0
     length: 0.08
@@ -62,7 +53,7 @@ output:
   plots: true
   checkpoint_every: {7}
 )",
-                     machines, c.rpm, c.phase, c.segments, c.count, c.duration, c.mass_scaling,
+                     wheat_materials_yaml(), c.rpm, c.phase, c.segments, c.count, c.duration, c.mass_scaling,
                      c.checkpoint_every, urdf);
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "repo_paths.hpp"
+#include "wheat_material.hpp"
 
 namespace stemsim::test {
 
@@ -60,7 +61,6 @@ inline std::string load_driven_urdf(const LoadDrivenRig& r) {
 
 /// The scenario text; the URDF is `urdf` (written by the caller from load_driven_urdf).
 inline std::string load_driven_scenario(const LoadDrivenRig& r, const std::string& urdf) {
-  const std::string press = source_path("machines/plate-press").string();
   // Three straws of 40 mm (8 segments) on the base plate, 10 mm apart, touching the top plate's
   // face at q = 0; or one short straw 0.5 m below everything (no contact in the run).
   const std::string stems =
@@ -76,17 +76,7 @@ machine: {}
 motion:
   - joint: {}
     profile: {}
-materials:
-  wheat:
-    wall_density: 1500
-    youngs_modulus: 5.0e9
-    shear_modulus: 4.0e8
-    joint_damping: 0.05
-    contact:
-      steel: {{params: {}/wheat-steel.yaml}}
-      wheat: {{params: {}/wheat-wheat.yaml}}
-    friction: {{steel: 0.27, wheat: 0.23}}
-stems:
+{}stems:
 {}simulation:
   duration: {}
   time_step: {}
@@ -97,7 +87,7 @@ output:
   every: {}
   vtk: false
 {})",
-                     urdf, r.joint, r.profile, press, press, stems, r.duration, r.time_step, r.mass_scaling,
+                     urdf, r.joint, r.profile, wheat_materials_yaml(), stems, r.duration, r.time_step, r.mass_scaling,
                      r.gravity, r.every, r.output_extra);
 }
 

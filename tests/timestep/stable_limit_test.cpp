@@ -17,6 +17,7 @@
 #include "sim/joint_forces.hpp"
 #include "step_fixture.hpp"
 #include "temp_dir.hpp"
+#include "wheat_material.hpp"
 
 namespace stemsim::test {
 namespace {
@@ -76,16 +77,7 @@ std::string press_yaml(bool crossed) {
   std::string s = "name: stable-limit\nmachine: " + press + "/plate-press.urdf\n" + R"(motion:
   - joint: top_plate_slide
     profile: {type: table, file: press.csv}
-materials:
-  wheat:
-    wall_density: 1500
-    youngs_modulus: 5.0e9
-    shear_modulus: 4.0e8
-    joint_damping: 0.05
-    contact:
-)" + "      steel: {params: " + press + "/wheat-steel.yaml}\n" +
-                  "      wheat: {params: " + press + "/wheat-wheat.yaml}\n" + R"(    friction: {steel: 0.27, wheat: 0.23}
-stems:
+)" + wheat_materials_yaml() + R"(stems:
   - material: wheat
     count: 1
     length: 0.01
