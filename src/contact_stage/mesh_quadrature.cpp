@@ -131,6 +131,8 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     return m;
   };
   const Mat3 rot = link_pose.linear();
+  // Every field afresh (the storage is reused; an end contact scales its run's share).
+  q.runs[0] = AxisRun{};
   AxisRun& run = q.runs[0];
   run.side = 0;
   run.segment = segment;

@@ -210,6 +210,8 @@ TEST(MeshQuadrature, AReusedQuadratureCarriesNoEndPointIntoTheNextContact) {
   int end_points = 0;
   for (int i = 0; i < q.count; ++i) end_points += q.points[i].end_stiffness > 0.0;
   ASSERT_EQ(end_points, 1);
+  ASSERT_EQ(q.run_count, 1);
+  ASSERT_LT(q.runs[0].share, 1.0);  // the run reaching that end gives it part of the deformation
   const int first_count = q.count;
   // Then lying flat 0.2 mm deep over the plate: more points, none of them an end point.
   mesh_quadrature(m, SegmentAxis{Vec3(0.04, 0.05, kRadius - 2e-4), Vec3::UnitX(), along}, 0,
@@ -220,6 +222,13 @@ TEST(MeshQuadrature, AReusedQuadratureCarriesNoEndPointIntoTheNextContact) {
     EXPECT_EQ(q.points[i].history_share, 1.0) << "point " << i;
     EXPECT_EQ(q.points[i].rigid_partner, 0.0) << "point " << i;
   }
+  // And its run writes its whole deformation into the history (a share left from the tilted
+  // contact scaled every later flat contact's history on that thread: less plastic history,
+  // and results that depended on which thread had evaluated what before).
+  ASSERT_EQ(q.run_count, 1);
+  EXPECT_EQ(q.runs[0].share, 1.0);
+  EXPECT_EQ(q.runs[0].lo, 0.0);
+  EXPECT_EQ(q.runs[0].hi, along);
 }
 
 }  // namespace
