@@ -36,9 +36,11 @@ feed:
 bulk: {link: plunger, area: 0.1656, height_at_zero: 2.3}
 simulation:
   duration: 6.45
-  time_step: auto
-  mass_scaling: 1.0e3
-  gravity: [0, 0, -0.981]
+  # As the 1/4-scale scenario: true gravity and mass scaling 100 keep the charges in the
+  # chamber; the adaptive step follows the stiffness in use.
+  time_step: adaptive
+  mass_scaling: 100
+  gravity: [0, 0, -9.81]
   history_stations: 16
   seed: 1
 output:

@@ -1,22 +1,21 @@
 # Square baler at 1/4 scale (machines/README.md, README "Square baler"): chamber 0.09 x 0.115 m
 # (a small square baler's 0.36 x 0.46 m / 4), plunger stroke 0.175 m (0.7 m / 4) on a
 # slider-crank at the real 93 strokes/min, a charge of 30 wheat straws (80 mm, 1/4 of a 0.32 m
-# straw; D 3.5 mm, t 0.5 mm, 4 segments) fed every stroke while the plunger is retracted, and
-# the hinged tension rail pressed down by a cylinder at a set force. Four strokes (2.58 s).
-# Mass scaling 1e3 (time step 6.9e-6 s, set by the contact law's stiffest slope at that mass)
-# with gravity 0.981 m/s^2 (the stems weigh 100 times their true weight).
+# straw; D 3.5 mm, t 0.5 mm, 4 segments: 17 g, a full-scale charge's mass / 64) fed every stroke
+# while the plunger is retracted, and the hinged tension rail pressed down by a cylinder at a
+# set force. Four strokes (2.58 s).
+# True gravity and mass scaling 100: the stems fall, slide and decelerate as real straw does
+# (weight and inertia scaled alike; friction stops a stem at mu g = 2.6 m/s^2), so the charges
+# stay in the chamber. (At mass scaling 1e3 with gravity 0.981 they glided out of it.) The
+# adaptive step follows the joint springs (7.5e-6 to 9.1e-6 s; a fixed step would be 2.2e-6 s,
+# set by the densification slope the plunger never reaches here).
 #
-# Measured (2026-12-17, session 9, Release): 375,601 steps; 162 s wall on 1 thread (the
-# automatic choice below 2048 segments; the first stroke, 30 stems: 25.5 s on 1 thread, 19.8 s
-# on 2, paired runs). Energy balance error 0.023; peak plunger force 0.9 / 1.3 / 1.1 / 0.7 kN
-# in strokes 1-4 (at 92-97 deg of crank), 29-38 % of the stem length damaged.
-# IT IS NOT YET A BALER, and its numbers are not results: the plunger meets stems 1000 times
-# heavier than straw at up to 0.85 m/s and launches them; friction decelerates them at only
-# mu g = 0.26 m/s^2, so they glide out of the open chamber (88 of 120 stems by stroke 4,
-# `ejected` per stroke), the rail rests on its stop whatever its cylinder's force, and the bale
-# density does not rise stroke after stroke (7.8, 4.7, 4.9, 4.4 kg/m^3). With true gravity
-# (friction 2.6 m/s^2, the stems' weight x 1000) a run takes over 10 minutes. A baler whose
-# charges stay in the chamber needs mass scaling <= ~10 at this speed (10 times the steps).
+# Measured (2026-12-17, session 10, Release, 1 thread): see README "Square baler". The bale
+# density at the front dead centres rises from the second stroke on (the first two charges
+# spread into the empty chamber); the stems form a mat a few straws thick on the floor, so the
+# tension rail does not touch the bale in these four strokes and its force changes nothing
+# here (a running baler's chamber is full of the previous bale; that bed is ~2000 segments
+# more than this laptop scenario).
 name: square-baler
 machine: square-baler.urdf
 motion:
@@ -56,9 +55,9 @@ feed:
 bulk: {link: plunger, area: 0.01035, height_at_zero: 0.575}
 simulation:
   duration: 2.58
-  time_step: auto
-  mass_scaling: 1.0e3
-  gravity: [0, 0, -0.981]
+  time_step: adaptive
+  mass_scaling: 100
+  gravity: [0, 0, -9.81]
   history_stations: 16
   seed: 1
 output:

@@ -1,5 +1,6 @@
 #include "app/commands.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <yaml-cpp/yaml.h>
 #include <fmt/format.h>
@@ -49,10 +50,11 @@ int check_command(const CheckCommand& cmd) {
     }
   }
   if (m.adaptive_time_step)
-    fmt::print("  time step: adaptive, from the stiffness in use (at most {:.4g} s with every law at its "
-               "stiffest: stable limit {:.4g} s), duration {:.4g} s, at most {} steps at that step\n",
-               m.time_step, m.time_step_limit, m.duration,
-               static_cast<long long>(std::ceil(m.duration / m.time_step)));
+    fmt::print("  time step: adaptive, each step from the stiffness in use{}, duration {:.4g} s\n",
+               std::isfinite(m.time_step_limit)
+                   ? fmt::format(" (auto would use {:.4g} s, from every law at its stiffest)", m.time_step)
+                   : std::string(),
+               m.duration);
   else
     fmt::print("  time step: {:.4g} s (stable limit {:.4g} s{}), duration {:.4g} s, {} steps\n",
                m.time_step, m.time_step_limit, sc.simulation.auto_time_step ? ", auto" : "",

@@ -219,13 +219,12 @@ ContactLaws link_laws(const Model& model, const ContactMatrix& matrix, int a, in
 }
 
 void apply_history(const std::vector<HistoryCandidate>& history, State& state) {
-  std::vector<std::uint8_t> reached;
+  std::vector<std::uint8_t> reached(state.d_max.size());
   apply_history({&history}, state, 0, static_cast<int>(state.d_max.size()), reached);
 }
 
 void apply_history(const std::vector<const std::vector<HistoryCandidate>*>& lists, State& state,
                    int first_station, int last_station, std::vector<std::uint8_t>& reached) {
-  reached.resize(state.d_max.size());
   std::fill(reached.begin() + first_station, reached.begin() + last_station, 0);
   for (const auto* list : lists)
     for (const HistoryCandidate& h : *list)

@@ -77,7 +77,8 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
 void apply_history(const std::vector<HistoryCandidate>& history, State& state);
 /// The same over several candidate lists, for the stations in [first_station, last_station)
 /// only (threads taking disjoint ranges of stations give the result of one call over all).
-/// `reached` is scratch (sized to the stations by the call; only the range is written).
+/// `reached` is scratch, sized to the stations by the caller (threads share it: each writes
+/// only its range).
 void apply_history(const std::vector<const std::vector<HistoryCandidate>*>& lists, State& state,
                    int first_station, int last_station, std::vector<std::uint8_t>& reached);
 

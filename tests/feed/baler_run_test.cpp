@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -116,6 +117,71 @@ TEST(SquareBaler, AResumeAcrossAChargeContinuesBitIdentically) {
                                          "--resume", (full / "checkpoints" / "checkpoint-000003.ckpt").string()});
   ASSERT_EQ(r2.exit_code, 0) << r2.output << r2.err;
   EXPECT_EQ(without_wall_time(summary_of(full)), without_wall_time(summary_of(again)));
+}
+
+}  // namespace
+}  // namespace stemsim::test
+
+namespace stemsim::test {
+namespace {
+
+TEST(SquareBaler, TheShippedBalersBaleGetsDenserStrokeAfterStrokeAndKeepsEveryStem) {
+  SKIP_UNDER_SANITIZERS();
+  // The shipped machines/square-baler scenario as it is (four strokes of the 1/4-scale baler at
+  // its real 93 strokes/min, 30 straws a charge, true gravity): every charge stays in the
+  // chamber. The first two spread into the empty chamber (the bale's length doubles with its
+  // mass); from then on each charge is pressed onto the ones before, so the bale at each front
+  // dead centre holds more straw in about the same length.
+  TempDir dir("baler-shipped");
+  const fs::path out = dir / "out";
+  const CliResult r = run_stemsim_args(
+      {"run", source_path("machines/square-baler/square-baler.yaml").string(), "--out", out.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output << r.err;
+  const nlohmann::json s = summary_of(out);
+  const auto& strokes = s["strokes"];
+  ASSERT_EQ(strokes.size(), 4u);
+  const int per_charge = s["feed"]["stems_per_charge"].get<int>();
+  std::vector<double> density;  // kg/m^3 at each front dead centre
+  for (std::size_t n = 0; n < strokes.size(); ++n) {
+    const auto& k = strokes[n];
+    ASSERT_TRUE(k["complete"].get<bool>()) << n;
+    EXPECT_EQ(k["stems"].get<int>(), static_cast<int>(n + 1) * per_charge) << n;
+    EXPECT_EQ(k["ejected"].get<int>(), 0) << "stroke " << n + 1 << ": stems left the chamber";
+    density.push_back(k["bale_density"].get<double>());
+  }
+  for (std::size_t n = 2; n < density.size(); ++n)
+    EXPECT_GT(density[n], 1.15 * density[n - 1]) << "stroke " << n + 1;
+  EXPECT_GT(density[1], 0.9 * density[0]);
+  EXPECT_GT(density.back(), 1.5 * density.front());
+  // The straws' true mass (computed here from the tube geometry) is all in the summary's bulk
+  // mass: none lost.
+  const double straw = 1500.0 * std::numbers::pi / 4.0 * (0.0035 * 0.0035 - 0.0025 * 0.0025) * 0.08;  // kg
+  EXPECT_NEAR(s["bulk"]["mass_total"].get<double>(), 4 * per_charge * straw, 1e-9 * 4 * per_charge * straw);
+}
+
+}  // namespace
+}  // namespace stemsim::test
+
+namespace stemsim::test {
+namespace {
+
+TEST(SquareBaler, OneAndTwoThreadsGiveBitIdenticalRuns) {
+  SKIP_UNDER_SANITIZERS();
+  // The shipped baler's first 0.4 s (the plunger meets the first charge: enough candidate
+  // pairs for the contact loop to run on two threads; stems end-on against floor and walls).
+  // This caught the flat mesh path's stale run share (results parted at t = 0.1 s).
+  TempDir dir("baler-threads");
+  std::string sensors[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    const fs::path out = dir / ("out" + std::to_string(threads));
+    const CliResult r = run_stemsim_args({"run", source_path("machines/square-baler/square-baler.yaml").string(),
+                                          "--out", out.string(), "--quiet", "--threads", std::to_string(threads),
+                                          "--set", "simulation.duration=0.4"});
+    ASSERT_EQ(r.exit_code, 0) << r.output << r.err;
+    sensors[threads - 1] = read_text(out / "sensors.csv");
+  }
+  ASSERT_GT(sensors[0].size(), 1000u);
+  EXPECT_TRUE(sensors[0] == sensors[1]) << "sensors.csv differs between 1 and 2 threads";
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ TEST(HistoryApply, RangesAndOrderGiveTheResultOfOnePass) {
   std::vector<HistoryCandidate> shuffled = history;
   std::shuffle(shuffled.begin(), shuffled.end(), rng);
   State ranges = stations_state(kStations);
-  std::vector<std::uint8_t> reached;
+  std::vector<std::uint8_t> reached(kStations);
   for (const auto& [first, last] : {std::pair{0, 97}, std::pair{97, 98}, std::pair{98, kStations}})
     apply_history({&shuffled}, ranges, first, last, reached);
 
@@ -68,7 +68,7 @@ TEST(HistoryApply, ASupportValueRaisesOnlyAStationNoRunReaches) {
   const double never = std::numeric_limits<double>::infinity();
   const std::vector<HistoryCandidate> first_list{{0, 3e-4, never, 2, 1}, {1, 5e-5, never, 2, 1}};
   const std::vector<HistoryCandidate> second_list{{0, 2e-4, 8e-4, 2, 0}, {2, 5e-5, never, 2, 1}};
-  std::vector<std::uint8_t> reached;
+  std::vector<std::uint8_t> reached(3);
   apply_history({&first_list, &second_list}, s, 0, 3, reached);
   EXPECT_EQ(s.d_max[0], 2e-4);
   EXPECT_EQ(s.d_max[1], 5e-5);
