@@ -329,7 +329,8 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
   normal.normalize();
   out.active = true;
   out.stiffness = std::max(sums.stiffness, 0.0);
-  if (!q.constant_normal) {
+  // Only adaptive steps read the stiffness: fixed-step runs skip the per-point pass.
+  if (model.adaptive_time_step && !q.constant_normal) {
     // Geometric stiffness: a point's normal runs from the partner's axis (or mesh feature) at
     // distance r to a's axis, so moving a sideways by u turns it by u / r and its force f sideways
     // by f u / r (crossed straws, curved parts, edges): f / r, N/m, across the normal.
