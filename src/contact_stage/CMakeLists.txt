@@ -3,6 +3,7 @@
 add_library(stemsim_contact_stage STATIC
   stem_pair_quadrature.cpp
   mesh_quadrature.cpp
+  flat_region.cpp
   contact_evaluation.cpp
   contact_matrix.cpp
   contact_setup.cpp

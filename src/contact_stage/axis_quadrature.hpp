@@ -124,9 +124,11 @@ void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& ax
 /// closest feature, so no double counting across triangles) at every quadrature point, the
 /// contact edges found by bisection on the exact distance, pieces split at the history nodes
 /// and refined where the closest feature changes, 2-point Gauss–Legendre per piece. A segment
-/// lying over the inside of one flat face takes the plane (exact, two queries).
+/// lying over the inside of one flat region takes the plane (exact, no query): decided by
+/// `footprint` (flat_region.hpp; from the pair-list rebuild) while it holds, else per call.
+struct FlatFootprint;
 void mesh_quadrature(const Model& model, const SegmentAxis& axis, int segment, const TriangleMesh& mesh,
                      const Eigen::Isometry3d& link_pose, std::span<const int> candidates,
-                     AxisQuadrature& q);
+                     AxisQuadrature& q, const FlatFootprint* footprint = nullptr);
 
 }  // namespace stemsim

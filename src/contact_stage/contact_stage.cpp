@@ -12,6 +12,7 @@
 #include "collision/broadphase.hpp"
 #include "contact_stage/contact_evaluation.hpp"
 #include "contact_stage/contact_matrix.hpp"
+#include "contact_stage/flat_region.hpp"
 #include "contact_stage/plastic_work_ledger.hpp"
 #include "collision/link_mesh_bvh.hpp"
 #include "model/machine_model.hpp"
@@ -29,6 +30,7 @@ struct LinkContact {
   ContactLaws laws;
   int triangle_buffer = 0;                     // which triangles_by_thread_ buffer
   int triangles_begin = 0, triangles_end = 0;  // mesh candidates in that buffer
+  FlatFootprint footprint;  // nothing within reach, one plane, or neither (from the rebuild)
 };
 
 class DemContactStage final : public ContactStage {
@@ -216,6 +218,8 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
           c.triangles_begin = static_cast<int>(buffer.size());
           buffer.insert(buffer.end(), found.begin(), found.end());
           c.triangles_end = static_cast<int>(buffer.size());
+          c.footprint = flat_footprint(link_bvh_[p.link]->mesh(), e0, e1, seg.radius[p.segment],
+                                       broadphase_->skin(), found);
           out.push_back(c);
         },
         link_contacts_, kParallelMinItems / 8);
@@ -331,7 +335,9 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
     history_by_thread_.resize(std::max<std::size_t>(history_by_thread_.size(), threads));
     for (auto& h : history_by_thread_) h.items.clear();
     parallel_region(threads, [&] {
-      AxisQuadrature q;
+      // One quadrature per thread for the whole run: its 256 points (40 kB) constructed every
+      // step cost a tenth of a 10-segment step. Every contact overwrites what it reads.
+      thread_local AxisQuadrature q;
       ContactResult r;
       std::vector<HistoryCandidate>& history = history_by_thread_[omp_get_thread_num()].items;
 #pragma omp for schedule(dynamic, 1)
@@ -371,7 +377,8 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
             const std::vector<int>& buffer = triangles_by_thread_[c.triangle_buffer].items;
             const std::span<const int> triangles(buffer.data() + c.triangles_begin,
                                                  buffer.data() + c.triangles_end);
-            mesh_quadrature(model, axes_[c.a], c.a, link_bvh_[c.link]->mesh(), pose, triangles, q);
+            mesh_quadrature(model, axes_[c.a], c.a, link_bvh_[c.link]->mesh(), pose, triangles, q,
+                            &c.footprint);
             // The axis itself past the surface: the stem went through the part.
             if (q.deepest > model.segments.radius[c.a]) through_[k - stem_count] = 1;
             partner.reference = pose.translation();

@@ -7,6 +7,7 @@
 #include "contact/end_bearing.hpp"
 #include "contact_stage/axis_pieces.hpp"
 #include "contact_stage/axis_quadrature.hpp"
+#include "contact_stage/flat_region.hpp"
 
 namespace stemsim {
 
@@ -15,83 +16,11 @@ namespace {
 using axis_pieces::for_each_gauss_point;
 using axis_pieces::mark_outside_nodes;
 
-/// 2-D cross product (z of a x b) of plane coordinates.
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
-/// True when the closed segments p0-p1 and q0-q1 (plane coordinates) touch or cross.
-bool segments_touch(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0,
-                    const Eigen::Vector2d& q1) {
-  const Eigen::Vector2d r = p1 - p0, t = q1 - q0;
-  const double o1 = cross2(r, q0 - p0), o2 = cross2(r, q1 - p0);
-  const double o3 = cross2(t, p0 - q0), o4 = cross2(t, p1 - q0);
-  if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) &&
-      ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0)))
-    return true;
-  // Collinear or touching at an end: the bounding boxes decide (conservative: touching counts).
-  auto within = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-    return c.x() >= std::min(a.x(), b.x()) && c.x() <= std::max(a.x(), b.x()) &&
-           c.y() >= std::min(a.y(), b.y()) && c.y() <= std::max(a.y(), b.y());
-  };
-  return (o1 == 0.0 && within(p0, p1, q0)) || (o2 == 0.0 && within(p0, p1, q1)) ||
-         (o3 == 0.0 && within(q0, q1, p0)) || (o4 == 0.0 && within(q0, q1, p1));
-}
-
-/// The plane's triangle when the axis p0-p1 lies over one flat region of the mesh: every near
-/// triangle lies in one plane (normals and offsets equal to rounding), the projection of p0 lies
-/// in one of them (closed), and the projected axis crosses no border of their union (an edge whose
-/// other face is not one of them). Then the projection of the whole axis lies in the union and
-/// no near triangle is closer than the plane: the signed distance is the plane's, exactly.
-/// -1 otherwise (the general path decides).
-int flat_region(const TriangleMesh& mesh, const Vec3& p0, const Vec3& p1, const std::vector<int>& near) {
-  constexpr double kParallel = 1e-12;  // 1 - cos of the angle between normals
-  constexpr double kOffset = 1e-12;    // m, between planes
-  const int base = near.front();
-  const Vec3& n = mesh.face_normal(base);
-  const auto& vtx = mesh.vertices();
-  const auto& tri = mesh.triangles();
-  const Vec3& origin = vtx[tri[base][0]];
-  for (const int t : near) {
-    if (t == base) continue;
-    if (mesh.face_normal(t).dot(n) < 1.0 - kParallel) return -1;
-    if (std::abs(n.dot(vtx[tri[t][0]] - origin)) > kOffset) return -1;
-  }
-  // Plane coordinates.
-  const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
-  auto flat = [&](const Vec3& x) { return Eigen::Vector2d(u.dot(x - origin), v.dot(x - origin)); };
-  const Eigen::Vector2d a = flat(p0), b = flat(p1);
-  bool start_inside = false;
-  for (const int t : near) {
-    const Eigen::Vector2d t0 = flat(vtx[tri[t][0]]), t1 = flat(vtx[tri[t][1]]), t2 = flat(vtx[tri[t][2]]);
-    // Counter-clockwise seen along n: inside or on every edge (a start on the region's border is
-    // caught by the border test below).
-    if (cross2(t1 - t0, a - t0) >= 0.0 && cross2(t2 - t1, a - t1) >= 0.0 && cross2(t0 - t2, a - t2) >= 0.0) {
-      start_inside = true;
-      break;
-    }
-  }
-  if (!start_inside) return -1;
-  thread_local std::vector<int> sorted;
-  sorted.assign(near.begin(), near.end());
-  std::sort(sorted.begin(), sorted.end());
-  auto is_near = [&](int face) { return std::binary_search(sorted.begin(), sorted.end(), face); };
-  for (const int t : near) {
-    for (int k = 0; k < 3; ++k) {
-      const MeshEdge& e = mesh.edge(mesh.edge_of(t, k));
-      const int other = e.faces[0] == t ? e.faces[1] : e.faces[0];
-      if (e.face_count == 2 && other >= 0 && is_near(other)) continue;  // inside the region
-      if (segments_touch(a, b, flat(vtx[e.vertices[0]]), flat(vtx[e.vertices[1]]))) return -1;
-    }
-  }
-  return base;
-}
-
 }  // namespace
 
 void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, const TriangleMesh& mesh,
                      const Eigen::Isometry3d& link_pose, std::span<const int> candidates,
-                     AxisQuadrature& q) {
+                     AxisQuadrature& q, const FlatFootprint* footprint) {
   q.clear();
   if (candidates.empty()) return;
   const double R = model.segments.radius[segment];
@@ -103,14 +32,18 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
   // Only triangles within R of the axis can overlap it: if none, there is no contact. The
   // queries search these few; a query none of them reaches falls back to all candidates (its
   // overlap is negative either way, but it places the contact edge).
-  thread_local std::vector<int> near;
-  near.clear();
   const Vec3 end_local = start_local + A.length * dir_local;
   const auto& tri = mesh.triangles();
   const auto& vtx = mesh.vertices();
+  // The footprint decided at the pair-list rebuild, while the axis has not moved past its
+  // clearance: nothing within reach, or the plane of one flat region (flat_region.hpp).
+  const bool decided = footprint != nullptr && footprint->holds(start_local, end_local);
+  if (decided && footprint->kind == FlatFootprint::Kind::Clear) return;
+  thread_local std::vector<int> near;
+  near.clear();
   const Vec3 reach_lo = start_local.cwiseMin(end_local) - Vec3::Constant(R);
   const Vec3 reach_hi = start_local.cwiseMax(end_local) + Vec3::Constant(R);
-  for (const int t : candidates) {
+  for (const int t : decided ? std::span<const int>() : candidates) {
     if (mesh.is_degenerate(t)) continue;
     // Conservative: the triangle's box apart from the axis's box grown by R (the candidates
     // were found with the pair-list skin added, and the plate around the footprint is many
@@ -123,7 +56,7 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     if ((h0 > R && h1 > R) || (h0 < -R && h1 < -R)) continue;
     near.push_back(t);
   }
-  if (near.empty()) return;
+  if (!decided && near.empty()) return;
   auto query = [&](double s) {
     const Vec3 p = start_local + s * dir_local;
     MeshPointQuery m = mesh.closest_on_mesh(p, near);
@@ -189,7 +122,8 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     q.deepest = std::max(q.deepest, p.overlap);
   };
 
-  if (const int plane = flat_region(mesh, start_local, end_local, near); plane >= 0) {
+  if (const int plane = decided ? footprint->plane : flat_region(mesh, start_local, end_local, near);
+      plane >= 0) {
     // The axis over one flat region (a segment lying on a flat plate, across any number of its
     // triangles): the signed distance is the plane's, linear along the axis,
     // d(s) = R - n.(p(s) - a), exact without a query.

@@ -32,6 +32,14 @@ double branch_energy(const PairLaw& law, double d, double d_max, bool damaged) {
 
 }  // namespace
 
+double PlasticWorkLedger::work_at(const PairLaw& law, int station, double d_max, std::int16_t partner,
+                                  bool damaged, bool starts_damaged) {
+  KnownWork& known = known_[static_cast<std::size_t>(station)];
+  if (known.d_max == d_max && known.partner == partner && known.damaged == damaged) return known.work;
+  known = {d_max, partner, damaged, location_plastic_work(law, d_max, damaged, starts_damaged)};
+  return known.work;
+}
+
 void PlasticWorkLedger::add_step(const Model& model, const ContactMatrix& matrix, const State& state,
                                  const std::vector<const std::vector<HistoryCandidate>*>& candidates) {
   const std::size_t stations = state.d_max.size();
@@ -39,6 +47,7 @@ void PlasticWorkLedger::add_step(const Model& model, const ContactMatrix& matrix
     deepest_.assign(stations, 0.0);
     partner_.assign(stations, -1);
     cracks_.assign(stations, 0);
+    known_.assign(stations, KnownWork{});
   }
   // The new d_max of every station (ties: the lower partner, as apply_history).
   for (const auto* list : candidates) {
@@ -66,10 +75,14 @@ void PlasticWorkLedger::add_step(const Model& model, const ContactMatrix& matrix
       const bool before = state.damaged[st] != 0, after = before || cracks_[st];
       const PairLaw& law = matrix.law(stem, h.partner);
       const double d = h.deformation, top = std::max(d, d0);
-      const double loading = location_plastic_work(law, top, d > d0 ? after : before, starts_damaged) -
-                             location_plastic_work(law, d0, before, starts_damaged);
-      const double raised = branch_energy(law, d, top, d > d0 ? after : before) -
-                            branch_energy(law, d, d1, after);
+      const bool top_damaged = d > d0 ? after : before;
+      const double loading = work_at(law, h.station, top, h.partner, top_damaged, starts_damaged) -
+                             work_at(law, h.station, d0, h.partner, before, starts_damaged);
+      // The contact that sets the new d_max (d = D1 > D0) loses nothing to the raise: both
+      // branch energies are e(d; d), the same value.
+      const double raised = d == d1 && d > d0 ? 0.0
+                                              : branch_energy(law, d, top, top_damaged) -
+                                                    branch_energy(law, d, d1, after);
       const double spacing = 2.0 * model.segments.half_length[segment] / k;  // m per node
       terms_.push_back({h.station, d, h.partner, spacing * (loading + raised)});
     }

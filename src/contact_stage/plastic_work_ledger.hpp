@@ -29,8 +29,8 @@ class PlasticWorkLedger {
   void add_step(const Model& model, const ContactMatrix& matrix, const State& state,
                 const std::vector<const std::vector<HistoryCandidate>*>& candidates);
   double total() const { return total_; }  // J
-  /// Continues from a total saved in a checkpoint (the per-step scratch holds nothing between
-  /// steps).
+  /// Continues from a total saved in a checkpoint (between steps the ledger holds only a
+  /// cache of values it can compute again).
   void restore_total(double total) { total_ = total; }
 
  private:
@@ -46,6 +46,18 @@ class PlasticWorkLedger {
   std::vector<char> cracks_;
   std::vector<Term> terms_;
   double total_ = 0.0;
+  // Per station: W of the last (d_max, damaged, partner) it was evaluated at. A location
+  // loaded step after step reads W at its old d_max, which the step before evaluated as its
+  // new one. A cache only: a miss computes the same value.
+  struct KnownWork {
+    double d_max = -1.0;
+    std::int16_t partner = -1;
+    bool damaged = false;
+    double work = 0.0;  // J/m
+  };
+  std::vector<KnownWork> known_;
+  double work_at(const PairLaw& law, int station, double d_max, std::int16_t partner, bool damaged,
+                 bool starts_damaged);
 };
 
 /// W(D) per unit length (J/m) of a location of a stem with history D under `law` (see the

@@ -7,6 +7,7 @@ add_executable(contact_sim_tests
   mesh_resolution_test.cpp
   mesh_feature_test.cpp
   mesh_quadrature_test.cpp
+  flat_footprint_test.cpp
   newton_third_law_test.cpp
   three_point_bend_test.cpp
   motion_profile_run_test.cpp
