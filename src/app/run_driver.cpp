@@ -1,5 +1,6 @@
 #include "app/run_driver.hpp"
 
+#include <set>
 #include <omp.h>
 
 #include <cmath>
@@ -179,8 +180,10 @@ void RunDriver::copy_earlier_frames(const RunProgress& resumed) const {
   std::error_code ec;
   if (!fs::is_directory(from, ec) || fs::equivalent(from, to, ec)) return;
   int missing = 0;
+  std::set<std::string> copied;  // a link that did not move names one file in many frames
   for (const auto* frames : {&resumed.vtk_stems, &resumed.vtk_links}) {
     for (const auto& [time, name] : *frames) {
+      if (!copied.insert(name).second) continue;
       if (!fs::copy_file(from / name, to / name, fs::copy_options::overwrite_existing, ec)) ++missing;
     }
   }
@@ -229,6 +232,7 @@ RunProgress RunDriver::progress() const {
 
 void RunDriver::write_checkpoint() {
   sim_->timer().time(Stage::Output, [&] {
+    if (vtk_) vtk_->write_index();  // the series as the checkpoint knows it
     Checkpoint c;
     c.header = make_checkpoint_header(sc_, sim_->model(), sim_->state());
     c.simulation = sim_->snapshot();
@@ -387,6 +391,7 @@ RunOutcome RunDriver::run() {
 
 RunOutcome RunDriver::finish(int exit_code, const std::string& failure) {
   const Model& m = sim_->model();
+  if (vtk_) vtk_->write_index();
   // A checkpoint at the end: to resume a stopped run, or to start others from this bed.
   const bool stopped = exit_code == kExitStopped;
   if (exit_code != kExitUnstable && (stopped || sc_.output.checkpoint_every > 0.0) &&

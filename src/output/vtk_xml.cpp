@@ -1,5 +1,7 @@
 #include "output/vtk_xml.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <stdexcept>
@@ -107,7 +109,7 @@ std::string format_stems_vtp(double time, const std::vector<SegmentRecord>& segm
   return out + kFileTail;
 }
 
-std::string format_links_vtp(double time, const std::vector<SurfaceRecord>& surfaces) {
+std::string format_links_vtp(double time, const std::vector<SurfaceRecord>& surfaces, int first_link_id) {
   std::vector<Vec3> points;
   std::vector<long long> link_id, connectivity, offsets;
   for (std::size_t l = 0; l < surfaces.size(); ++l) {
@@ -124,12 +126,13 @@ std::string format_links_vtp(double time, const std::vector<SurfaceRecord>& surf
         connectivity.push_back(base + v);
       }
       offsets.push_back(static_cast<long long>(connectivity.size()));
-      link_id.push_back(static_cast<long long>(l));
+      link_id.push_back(first_link_id + static_cast<long long>(l));
     }
   }
   std::string out = file_head(time);
   for (std::size_t l = 0; l < surfaces.size(); ++l) {
-    out += fmt::format("    <!-- link_id {}: {} -->\n", l, xml_comment_text(surfaces[l].link));
+    out += fmt::format("    <!-- link_id {}: {} -->\n", first_link_id + static_cast<long long>(l),
+                       xml_comment_text(surfaces[l].link));
   }
   out += fmt::format(
       "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
@@ -146,14 +149,16 @@ std::string format_links_vtp(double time, const std::vector<SurfaceRecord>& surf
   return out + kFileTail;
 }
 
-std::string format_pvd(const std::vector<std::pair<double, std::string>>& timesteps) {
+std::string format_pvd(const std::vector<std::pair<double, std::string>>& timesteps,
+                       std::size_t parts_per_step) {
   std::string out =
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
-  for (const auto& [time, file] : timesteps) {
-    out += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
-                       exact_number(time), file);
+  const std::size_t parts = std::max<std::size_t>(parts_per_step, 1);
+  for (std::size_t i = 0; i < timesteps.size(); ++i) {
+    out += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"{}\" file=\"{}\"/>\n",
+                       exact_number(timesteps[i].first), i % parts, timesteps[i].second);
   }
   return out + "  </Collection>\n</VTKFile>\n";
 }

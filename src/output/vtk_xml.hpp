@@ -14,13 +14,16 @@ namespace stemsim {
 /// Cell data: stem, segment. Field data TimeValue = time (s).
 std::string format_stems_vtp(double time, const std::vector<SegmentRecord>& segments);
 
-/// Link surfaces as PolyData: all links in one piece, triangles as polygon cells with cell
-/// data link_id = index of the surface in `surfaces`. Field data TimeValue = time (s).
-/// Throws std::invalid_argument for a triangle index outside its surface's vertices.
-std::string format_links_vtp(double time, const std::vector<SurfaceRecord>& surfaces);
+/// Link surfaces as PolyData: all given links in one piece, triangles as polygon cells with
+/// cell data link_id = first_link_id + index of the surface in `surfaces`. Field data
+/// TimeValue = time (s). Throws std::invalid_argument for a triangle index outside its
+/// surface's vertices.
+std::string format_links_vtp(double time, const std::vector<SurfaceRecord>& surfaces, int first_link_id = 0);
 
-/// Collection file: one DataSet (timestep, file) per entry, in order. File names are written
-/// as given (relative to the .pvd's folder).
-std::string format_pvd(const std::vector<std::pair<double, std::string>>& timesteps);
+/// Collection file: one DataSet (timestep, file) per entry, in order, `parts_per_step`
+/// consecutive entries per timestep (part 0, 1, ...: ParaView shows them as the blocks of one
+/// dataset). File names are written as given (relative to the .pvd's folder).
+std::string format_pvd(const std::vector<std::pair<double, std::string>>& timesteps,
+                       std::size_t parts_per_step = 1);
 
 }  // namespace stemsim

@@ -2,7 +2,8 @@
 """Reads stemsim output back with independent readers, for tests/output.
 
   read_vtk.py series DIR   -> per .pvd DataSet: a line
-       "<series> frame=<i> time=<t> points=<n> cells=<m> [d_max=<lo>,<hi>] [link_id=<lo>,<hi>]"
+       "<series> frame=<i> part=<p> time=<t> file=<name> points=<n> cells=<m> [d_max=<lo>,<hi>]
+        [link_id=<lo>,<hi>]", frame counting the DataSets of part 0
      read with vtk.vtkXMLPolyDataReader (the .pvd is parsed with xml.etree).
   read_vtk.py svg FILE     -> "svg ok title=<title> polylines=<n> texts=<n>" via xml.etree.
 Exit 3 with "NO_VTK: <reason>" when the vtk module is missing.
@@ -22,7 +23,10 @@ def read_series(directory):
     for name in ("stems", "links"):
         pvd = ET.parse(os.path.join(directory, name + ".pvd")).getroot()
         assert pvd.tag == "VTKFile" and pvd.get("type") == "Collection", pvd.tag
-        for frame, data_set in enumerate(pvd.find("Collection").findall("DataSet")):
+        frame = -1
+        for data_set in pvd.find("Collection").findall("DataSet"):
+            if data_set.get("part") == "0":
+                frame += 1
             path = os.path.join(directory, data_set.get("file"))
             if not os.path.exists(path):
                 print(f"MISSING {path}")
@@ -34,7 +38,8 @@ def read_series(directory):
                 print(f"READ_ERROR {path}")
                 return 1
             poly = reader.GetOutput()
-            line = (f"{name} frame={frame} time={data_set.get('timestep')} "
+            line = (f"{name} frame={frame} part={data_set.get('part')} "
+                    f"time={data_set.get('timestep')} file={data_set.get('file')} "
                     f"points={poly.GetNumberOfPoints()} cells={poly.GetNumberOfCells()}")
             for array, data in (("d_max", poly.GetPointData()),
                                 ("radius", poly.GetPointData()),

@@ -80,7 +80,7 @@ std::pair<double, double> range(double lo, double hi) { return {lo, hi}; }
 
 TEST(VtkSeries, TwoFramesReadBackByVtk) {
   test::TempDir dir("vtk");
-  VtkSeries series(dir.path());
+  VtkSeries series(dir.path(), /*index_interval=*/0.0);  // the .pvd files after every frame
   EXPECT_EQ(series.directory(), dir.path() / "vtk");
 
   auto frame0 = stem(0, 3, 2e-4);
@@ -89,8 +89,8 @@ TEST(VtkSeries, TwoFramesReadBackByVtk) {
   if (!read_series(series.directory(), rows)) {
     GTEST_SKIP() << "/usr/bin/python3 has no vtk module (install python3-vtk9)";
   }
-  // A run killed now leaves a valid one-frame series.
-  ASSERT_EQ(rows.size(), 2u);
+  // A run killed now leaves a valid one-frame series: the stems and one part per link.
+  ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0]["series"], "stems");
   EXPECT_EQ(rows[0]["points"], "6");
   EXPECT_EQ(rows[0]["cells"], "3");
@@ -102,7 +102,7 @@ TEST(VtkSeries, TwoFramesReadBackByVtk) {
   series.write_frame(0.0125, frame1, plates(0.003));
   EXPECT_EQ(series.frames_written(), 2u);
   ASSERT_TRUE(read_series(series.directory(), rows));
-  ASSERT_EQ(rows.size(), 4u);  // stems 0, 1 then links 0, 1
+  ASSERT_EQ(rows.size(), 6u);  // stems 0, 1 then links of frame 0 (parts 0, 1) and frame 1
   const auto& s1 = rows[1];
   EXPECT_EQ(s1.at("series"), "stems");
   EXPECT_EQ(s1.at("frame"), "1");
@@ -113,17 +113,45 @@ TEST(VtkSeries, TwoFramesReadBackByVtk) {
   EXPECT_EQ(range_of(s1.at("radius")), range(0.00175, 0.00175));
   EXPECT_EQ(range_of(s1.at("stem")), range(0, 1));
   for (int frame = 0; frame < 2; ++frame) {
-    const auto& links = rows[2 + frame];
-    EXPECT_EQ(links.at("series"), "links");
-    EXPECT_EQ(links.at("points"), "7");  // 4 + 3 vertices
-    EXPECT_EQ(links.at("cells"), "3");   // 2 + 1 triangles
-    EXPECT_EQ(range_of(links.at("link_id")), range(0, 1));
+    for (int part = 0; part < 2; ++part) {
+      SCOPED_TRACE(frame * 10 + part);
+      const auto& links = rows[2 + 2 * frame + part];
+      EXPECT_EQ(links.at("series"), "links");
+      EXPECT_EQ(links.at("frame"), std::to_string(frame));
+      EXPECT_EQ(links.at("part"), std::to_string(part));
+      EXPECT_EQ(links.at("points"), part == 0 ? "4" : "3");  // the square, the triangle
+      EXPECT_EQ(links.at("cells"), part == 0 ? "2" : "1");
+      EXPECT_EQ(range_of(links.at("link_id")), range(part, part));
+    }
   }
+  // The square moved (z 4 mm -> 3 mm): a file per frame; the triangle did not: its first file
+  // serves both frames.
+  EXPECT_NE(rows[2].at("file"), rows[4].at("file"));
+  EXPECT_EQ(rows[3].at("file"), rows[5].at("file"));
   for (const auto& entry : std::filesystem::directory_iterator(series.directory())) {
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
   }
   EXPECT_TRUE(std::filesystem::exists(series.directory() / "stems_000001.vtp"));
-  EXPECT_TRUE(std::filesystem::exists(series.directory() / "links_000001.vtp"));
+  EXPECT_TRUE(std::filesystem::exists(series.directory() / "link0_000001.vtp"));
+  EXPECT_FALSE(std::filesystem::exists(series.directory() / "link1_000001.vtp"));
+}
+
+// Between rewrites of the .pvd files (a wall-time interval) the series on disk is the one of
+// the last rewrite, every file it names written; write_index() brings it up to date.
+TEST(VtkSeries, PvdIsRewrittenAfterTheFirstFrameAndOnRequest) {
+  test::TempDir dir("vtk_index");
+  VtkSeries series(dir.path(), /*index_interval=*/1e9);
+  series.write_frame(0.0, stem(0, 3, 2e-4), plates(0.004));
+  series.write_frame(0.01, stem(0, 3, 2e-4), plates(0.003));
+  std::vector<std::map<std::string, std::string>> rows;
+  if (!read_series(series.directory(), rows)) GTEST_SKIP() << "no vtk in /usr/bin/python3";
+  ASSERT_EQ(rows.size(), 3u);  // frame 0: the stems and two links
+  EXPECT_TRUE(std::filesystem::exists(series.directory() / "stems_000001.vtp"));
+  series.write_index();
+  ASSERT_TRUE(read_series(series.directory(), rows));
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[1].at("frame"), "1");
+  EXPECT_DOUBLE_EQ(std::stod(rows[1].at("time")), 0.01);
 }
 
 TEST(VtkSeries, EmptyFrameIsStillReadable) {
@@ -132,9 +160,9 @@ TEST(VtkSeries, EmptyFrameIsStillReadable) {
   series.write_frame(0.5, {}, {});
   std::vector<std::map<std::string, std::string>> rows;
   if (!read_series(series.directory(), rows)) GTEST_SKIP() << "no vtk in /usr/bin/python3";
-  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_EQ(rows.size(), 1u);  // the stems; no link, no link part
   EXPECT_EQ(rows[0]["points"], "0");
-  EXPECT_EQ(rows[1]["cells"], "0");
+  EXPECT_EQ(rows[0]["cells"], "0");
 }
 
 TEST(VtkSeries, TriangleIndexOutsideItsSurfaceIsRejectedNamingTheLink) {
@@ -145,6 +173,15 @@ TEST(VtkSeries, TriangleIndexOutsideItsSurfaceIsRejectedNamingTheLink) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("top_plate"), std::string::npos) << e.what();
   }
+}
+
+TEST(VtkSeries, PvdNumbersThePartsOfEachTimestep) {
+  const std::string pvd = format_pvd({{0.0, "a.vtp"}, {0.0, "b.vtp"}, {0.1, "c.vtp"}, {0.1, "b.vtp"}}, 2);
+  for (const char* entry : {"timestep=\"0\" group=\"\" part=\"0\" file=\"a.vtp\"",
+                            "timestep=\"0\" group=\"\" part=\"1\" file=\"b.vtp\"",
+                            "timestep=\"0.10000000000000001\" group=\"\" part=\"0\" file=\"c.vtp\"",
+                            "timestep=\"0.10000000000000001\" group=\"\" part=\"1\" file=\"b.vtp\""})
+    EXPECT_NE(pvd.find(entry), std::string::npos) << entry << "\n" << pvd;
 }
 
 TEST(VtkSeries, PvdListsEveryTimestepInOrder) {
