@@ -184,7 +184,8 @@ ContactMatrix::ContactMatrix(const Scenario& sc, const Model& model,
 }
 
 template <class Stiffness>
-std::vector<double> ContactMatrix::per_segment(const Model& model, Stiffness stiffness) const {
+std::vector<double> ContactMatrix::per_segment(const Model& model, Stiffness stiffness,
+                                               bool with_end_law) const {
   std::vector<double> k(model.segments.size(), 0.0);
   for (std::size_t s = 0; s < model.stems.size(); ++s) {
     const StemInfo& stem = model.stems[s];
@@ -199,7 +200,7 @@ std::vector<double> ContactMatrix::per_segment(const Model& model, Stiffness sti
         worst = std::max(worst, std::visit([&](const auto& l) { return stiffness(l, R, length); }, *pl.law));
       }
       // A free end's end-contact law (contact/end_bearing.hpp), wherever any law acts.
-      if (worst > 0.0 && model.segments.free_ends[seg] != 0)
+      if (with_end_law && worst > 0.0 && model.segments.free_ends[seg] != 0)
         worst = std::max(worst, model.segments.end_stiffness[seg]);
       k[seg] = worst;
     }
@@ -229,7 +230,7 @@ std::vector<double> ContactMatrix::touch_stiffness(const Model& model) const {
     } else {
       return law.slope(0.1 * R);
     }
-  });
+  }, /*with_end_law=*/false);
 }
 
 }  // namespace stemsim

@@ -44,14 +44,17 @@ class ContactMatrix {
   std::vector<double> max_contact_stiffness(const Model& model) const;
   /// Largest tangent stiffness (N/m) a contact that begins now can have on each segment within
   /// its first tenth of a radius of overlap, over the whole segment (a stem landing flat on a
-  /// plate): what an adaptive step allows for a contact it has not seen yet.
+  /// plate): what an adaptive step allows for a contact it has not seen yet. The transverse
+  /// laws only: a free end's end-contact law acts at one point along its own direction, and
+  /// the adaptive step bounds it on its own (stable_time_step.hpp, end_contact_lambda).
   std::vector<double> touch_stiffness(const Model& model) const;
 
  private:
   /// Per segment, the largest of `stiffness(law, R, length)` over the partners with a law,
-  /// raised to the free-end law's stiffness where the segment has a free end.
+  /// raised to the free-end law's stiffness where the segment has a free end and
+  /// `with_end_law`.
   template <class Stiffness>
-  std::vector<double> per_segment(const Model& model, Stiffness stiffness) const;
+  std::vector<double> per_segment(const Model& model, Stiffness stiffness, bool with_end_law = true) const;
 
   std::vector<std::string> partner_names_;
   std::vector<PairLaw> laws_;  // stems x partners

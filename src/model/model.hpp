@@ -48,8 +48,13 @@ struct JointParams {
   Quat world_orientation_a = Quat::Identity();  // pose of the world "body" when a = -1
   Quat world_orientation_b = Quat::Identity();  // pose of the world "body" when b = -1
   Quat rest_rotation = Quat::Identity();        // q_a^-1 q_b at rest (natural shape)
-  double k_spring = 0.0;   // N/m, zero-length point spring: k_t = E A / l (physics.md §1)
+  double k_spring = 0.0;   // N/m, zero-length point spring along the joint axis: k_t = E A / l (physics.md §1)
   double c_spring = 0.0;   // N s/m
+  // N/m, N s/m: the point spring across the joint axis (stem joints: k_t / 4, the penalty that
+  // holds the segment ends together; README "The model in short"). Supports: k_spring, one
+  // spring in every direction.
+  double k_shear = 0.0;
+  double c_shear = 0.0;
   double k_bend = 0.0;     // N m/rad, k_b = E I / l
   double c_bend = 0.0;     // N m s/rad
   double k_torsion = 0.0;  // N m/rad, k_tor = G J / l

@@ -56,12 +56,24 @@ JointResult evaluate_joint(const JointParams& joint, double bending_factor, cons
     gap -= gap.dot(axis) * axis;
     gap_rate -= gap_rate.dot(axis) * axis;
   }
-  const Vec3 force_a = joint.k_spring * gap + joint.c_spring * gap_rate;
+  Vec3 force_a;
+  if (joint.k_shear == joint.k_spring && joint.c_shear == joint.c_spring) {  // one spring every way
+    force_a = joint.k_spring * gap + joint.c_spring * gap_rate;
+    r.energy = 0.5 * joint.k_spring * gap.squaredNorm();
+    r.damping_power = joint.c_spring * gap_rate.squaredNorm();
+  } else {
+    // Along the joint axis n (the mean of both segments' axes) k_t, across it k_shear:
+    // F = (k_t g_n + c_t r_n) n + k_s g_s + c_s r_s, g_s = g - g_n n.
+    const Vec3 n = (a.orientation * Vec3::UnitX() + b.orientation * Vec3::UnitX()).normalized();
+    const double g_n = n.dot(gap), r_n = n.dot(gap_rate);
+    const Vec3 g_s = gap - g_n * n, r_s = gap_rate - r_n * n;
+    force_a = (joint.k_spring * g_n + joint.c_spring * r_n) * n + joint.k_shear * g_s + joint.c_shear * r_s;
+    r.energy = 0.5 * (joint.k_spring * g_n * g_n + joint.k_shear * g_s.squaredNorm());
+    r.damping_power = joint.c_spring * r_n * r_n + joint.c_shear * r_s.squaredNorm();
+  }
   r.force_a = force_a;
   r.torque_a = arm_a.cross(force_a);
   r.torque_b = arm_b.cross(-force_a);
-  r.energy = 0.5 * joint.k_spring * gap.squaredNorm();
-  r.damping_power = joint.c_spring * gap_rate.squaredNorm();
 
   if (!joint.transmits_moment) return r;
 

@@ -1,5 +1,6 @@
 #include "sim/model_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <fmt/format.h>
@@ -144,8 +145,11 @@ BuiltScenario build_model(const Scenario& sc, std::span<const FedCharge> charges
     const std::vector<double> touch =
         model.contacts ? model.contacts->touch_stiffness(model) : std::vector<double>(model.segments.size(), 0.0);
     b.touch_lambda.resize(model.segments.size());
-    // A contact beginning against another segment as mobile as this one (2 x its mobility).
-    for (std::size_t s = 0; s < touch.size(); ++s) b.touch_lambda[s] = 2.0 * touch[s] * b.mobility[s];
+    // A transverse contact beginning against another segment as mobile as this one (2 x its
+    // mobility), or a free end's end contact beginning (its own bound).
+    const std::vector<double> end = end_contact_lambda(model, touch);
+    for (std::size_t s = 0; s < touch.size(); ++s)
+      b.touch_lambda[s] = std::max(2.0 * touch[s] * b.mobility[s], end[s]);
     b.machine_limit = machine_time_step_limit(model);
     b.safety_factor = sc.simulation.safety_factor;
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "contact/end_bearing.hpp"
 #include "model/machine_model.hpp"
 
 namespace stemsim {
@@ -18,8 +19,23 @@ std::vector<double> joint_lambda(const Model& model) {
   auto rotational = [&](int body, int axis) {
     return body < 0 ? 0.0 : 1.0 / seg.inertia_body[body][axis];
   };
+  // The joint point's mobility along the joint axis n: 1/m plus the turn an arm off n gives
+  // (none for a straight stem; half the kink of a curved one).
+  auto axial = [&](int body, const Vec3& arm, const Vec3& n_body) {
+    if (body < 0) return 0.0;
+    return 1.0 / seg.mass[body] + arm.cross(n_body).squaredNorm() / seg.inertia_body[body].y();
+  };
   for (const JointParams& j : model.joints) {
-    const double point = j.k_spring * (translational(j.a, j.a_local) + translational(j.b, j.b_local));
+    // The point spring: k_t along n on the axial mobility, k_shear across on the full one
+    // (stems' joints, stem_builder.hpp); one spring every way: k on the full mobility.
+    double point = j.k_spring * (translational(j.a, j.a_local) + translational(j.b, j.b_local));
+    if (j.a >= 0 && j.b >= 0 && j.k_shear != j.k_spring) {
+      const Vec3 b_axis_in_a = j.rest_rotation * Vec3::UnitX();
+      const Vec3 n_a = (Vec3::UnitX() + b_axis_in_a).normalized();  // n at rest, a's frame
+      const Vec3 n_b = j.rest_rotation.conjugate() * n_a;           // and b's
+      point = std::max(j.k_spring * (axial(j.a, j.a_local, n_a) + axial(j.b, j.b_local, n_b)),
+                       j.k_shear * (translational(j.a, j.a_local) + translational(j.b, j.b_local)));
+    }
     double lambda = point;
     if (j.transmits_moment) {
       const double bend = j.k_bend * (rotational(j.a, 1) + rotational(j.b, 1));
@@ -38,6 +54,25 @@ std::vector<double> contact_mobility(const Model& model) {
   for (std::size_t s = 0; s < seg.size(); ++s)
     mobility[s] = 1.0 / seg.mass[s] + seg.half_length[s] * seg.half_length[s] / seg.inertia_body[s].y();
   return mobility;
+}
+
+std::vector<double> end_contact_lambda(const Model& model, const std::vector<double>& law_acts) {
+  const auto& seg = model.segments;
+  std::vector<double> lambda(seg.size(), 0.0);
+  for (std::size_t s = 0; s < seg.size(); ++s) {
+    if (seg.free_ends[s] == 0 || s >= law_acts.size() || !(law_acts[s] > 0.0)) continue;
+    const double h = seg.half_length[s], m = seg.mass[s], inertia = seg.inertia_body[s].y();
+    // max over c of w(c) (1/m + h^2 (1 - c^2) / I): w rises from 0 at c = 1/2 to 1 at
+    // c = sqrt(3)/2 while the lever falls; sampled, 1 % added for the samples' spacing.
+    constexpr int kSamples = 1000;
+    double mobility = 0.0;
+    for (int i = 0; i <= kSamples; ++i) {
+      const double c = 0.5 + 0.5 * i / kSamples;
+      mobility = std::max(mobility, end_on_weight(c) * (1.0 / m + h * h * (1.0 - c * c) / inertia));
+    }
+    lambda[s] = 1.01 * seg.end_stiffness[s] * mobility;
+  }
+  return lambda;
 }
 
 double machine_time_step_limit(const Model& model) {

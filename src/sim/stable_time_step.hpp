@@ -16,6 +16,15 @@ std::vector<double> joint_lambda(const Model& model);
 /// k mobility_a.
 std::vector<double> contact_mobility(const Model& model);
 
+/// Per segment, the bound on omega^2 (1/s^2) of a free end's end-contact law (contact/
+/// end_bearing.hpp) beginning against a machine part or another free end, for segments with a
+/// free end where `law_acts[s]` (0 elsewhere): the point force w(c) k_end delta along the
+/// normal n at the end point, whose mobility there is 1/m + h^2 (1 - c^2) / I (c = cos of
+/// the angle between the axis and n), so lambda = k_end max_c w(c) (1/m + h^2 (1 - c^2) / I).
+/// End to end, the two ends in series (k_end / 2 for equal ends) on both mobilities give the
+/// same.
+std::vector<double> end_contact_lambda(const Model& model, const std::vector<double>& law_acts);
+
 /// Critical time step 2 / omega_max of the velocity-Verlet scheme (s), with omega_max^2 the
 /// largest per-segment bound: joint_lambda plus `contacts_per_segment` contacts of
 /// `contact_stiffness[s]` (N/m, the largest tangent stiffness a contact can reach on segment

@@ -26,14 +26,18 @@ Vec3 perpendicular_to(const Vec3& d) {
 }
 
 /// Fills the spring-damper constants of a joint whose beam piece has section `sec` and
-/// length `beam_length` (k_t = E A / l, k_b = E I / l, k_tor = G J / l, physics.md §1).
+/// length `beam_length` (k_t = E A / l, k_b = E I / l, k_tor = G J / l, physics.md §1), its
+/// point spring `shear_fraction` times as stiff across the axis as along it.
 void set_beam_springs(JointParams& j, const TubeSection& sec, double beam_length,
-                      const MaterialSpec& m, double mass_eff, const Vec3& inertia_eff) {
+                      const MaterialSpec& m, double mass_eff, const Vec3& inertia_eff,
+                      double shear_fraction) {
   j.k_spring = m.youngs_modulus * sec.area() / beam_length;
+  j.k_shear = shear_fraction * j.k_spring;
   j.k_bend = m.youngs_modulus * sec.second_moment() / beam_length;
   j.k_torsion = shear_modulus_of(m) * sec.polar_moment() / beam_length;
   const double zeta = m.joint_damping_ratio;
   j.c_spring = damper(zeta, j.k_spring, mass_eff);
+  j.c_shear = damper(zeta, j.k_shear, mass_eff);
   j.c_bend = damper(zeta, j.k_bend, inertia_eff.y());
   j.c_torsion = damper(zeta, j.k_torsion, inertia_eff.x());
   j.critical_moment = m.critical_moment;
@@ -155,7 +159,7 @@ int append_stem(const StemGroupSpec& group, int group_index, int material_index,
     const TubeSection sec{std::min(model.segments.radius[a], model.segments.radius[b]),
                           std::min(model.segments.wall[a], model.segments.wall[b])};
     set_beam_springs(j, sec, l, material, 0.5 * model.segments.mass[a],
-                     0.5 * model.segments.inertia_body[a]);
+                     0.5 * model.segments.inertia_body[a], kJointShearFraction);
     j.station_a = (a + 1) * model.stations_per_segment - 1;
     j.station_b = b * model.stations_per_segment;
     j.damaged_factor = damage_factor;
@@ -186,7 +190,7 @@ void append_support(const SupportSpec& support, int stem, const MaterialSpec& ma
   // The beam piece from the support to the segment centre is half a segment long.
   const TubeSection sec{model.segments.radius[segment], model.segments.wall[segment]};
   set_beam_springs(j, sec, 0.5 * l, material, model.segments.mass[segment],
-                   model.segments.inertia_body[segment]);
+                   model.segments.inertia_body[segment], 1.0);
   j.transmits_moment = support.type == SupportSpec::Type::Clamped;
   j.slides_along_b_axis = support.type == SupportSpec::Type::Sliding;
   j.critical_moment = 0.0;

@@ -9,6 +9,16 @@
 
 namespace stemsim {
 
+/// The point spring of a joint between two segments holds their ends together (no shear
+/// deformation: Euler-Bernoulli, physics.md §1) with E A / l along the joint axis and this
+/// fraction of it across. Across, the segments turn as well as move, which makes the joint
+/// point four times as mobile (1/m + h^2/I = 4/m for a slender segment): at a quarter of the
+/// axial stiffness the zig-zag mode of a chain is no faster than its axial one (16 k/4 / m =
+/// 4 k / m), so it no longer sets the time step. The shear compliance it leaves is
+/// 12 I / (A L^2) of a cantilever's bending deflection (0.56 % for the 50 mm default straw;
+/// a real straw's own shear, G = 0.4 GPa, is six times that).
+inline constexpr double kJointShearFraction = 0.25;
+
 /// One stem's properties after sampling its group's distributions.
 struct StemProperties {
   double length = 0.0;          // m
