@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "repo_paths.hpp"
 #include "temp_dir.hpp"
 #include "text_file.hpp"
 
@@ -173,6 +174,28 @@ TEST_F(Cli, RegressFailsWhenAnExpectationFails) {
   const CliResult r = run_stemsim("regress " + sc.string() + " --out " + (dir_ / "r").string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL falling-bed: steps"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+// Every scenario the project ships (machines/**/*.yaml and bench/*.yaml with a top-level
+// `stems:` key; the other YAML files there are contact-law parameter files) is accepted by
+// `stemsim check`: a renamed key or a moved file in one of them fails here, not for a user.
+TEST(ShippedScenarios, EveryOneIsAcceptedByCheck) {
+  int checked = 0;
+  for (const char* folder : {"machines", "bench"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(stemsim::test::source_dir() / folder)) {
+      if (entry.path().extension() != ".yaml") continue;
+      if (read_text(entry.path()).find("\nstems:") == std::string::npos) continue;
+      SCOPED_TRACE(entry.path().string());
+      const CliResult r = run_stemsim("check " + entry.path().string());
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 10);  // the plate press's three, beams, bend, bulk box, baler x2, bench x2
 }
 
 }  // namespace
