@@ -11,30 +11,18 @@
 #include "contact_stage/axis_quadrature.hpp"
 #include "contact_stage/flat_region.hpp"
 #include "geometry/mesh_primitives.hpp"
+#include "one_segment_model.hpp"
 
 namespace stemsim {
 namespace {
 
-constexpr double kRadius = 1.75e-3;     // m
-constexpr double kHalfLength = 2.5e-3;  // m
+constexpr double kRadius = test::kSegmentRadius;          // m
+constexpr double kHalfLength = test::kSegmentHalfLength;  // m
 constexpr double kPlate = 0.1;          // m, the plate spans [0, kPlate]^2 at z = 0
 constexpr double kSkin = kRadius;       // m, the contact stage's Verlet skin (verlet_skin)
 
-Model one_segment_model() {
-  Model m;
-  m.stations_per_segment = 4;
-  m.segments.mass = {1e-4};
-  m.segments.inertia_body = {Vec3::Ones()};
-  m.segments.half_length = {kHalfLength};
-  m.segments.radius = {kRadius};
-  m.segments.wall = {0.5e-3};
-  m.segments.stem = {0};
-  m.segments.index_in_stem = {0};
-  m.segments.free_ends = {0};  // inside a stem: no end-contact points
-  m.segments.end_stiffness = {1e6};
-  m.stems = {StemInfo{0, 1, 0, 0, 2.0 * kHalfLength, false}};
-  return m;
-}
+// A segment inside a stem: no end-contact points.
+Model one_segment_model() { return test::one_segment_model(/*free_ends=*/0); }
 
 std::vector<int> all_triangles(const TriangleMesh& mesh) {
   std::vector<int> all(mesh.triangle_count());

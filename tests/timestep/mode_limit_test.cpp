@@ -32,12 +32,7 @@ namespace {
 /// All generalized forces (f, tau of every segment) of `state` at rest: joints, and the
 /// contacts of a fresh stage when the model has any.
 Eigen::VectorXd forces(const Model& model, State state) {
-  for (auto& v : state.velocity) v.setZero();
-  for (auto& v : state.angular_momentum) v.setZero();
-  for (auto& v : state.angular_velocity) v.setZero();
-  state.motions_running = false;
-  std::fill(state.force.begin(), state.force.end(), Vec3::Zero());
-  std::fill(state.torque.begin(), state.torque.end(), Vec3::Zero());
+  state = at_rest(std::move(state));
   if (auto stage = make_contact_stage(model)) {
     StageTimer timer;
     stage->compute(model, state, timer, 0.0);

@@ -36,13 +36,7 @@ double generalized_force(const Model& model, ContactStage& stage, State state, s
   } else {
     state.position[s][axis] += amount;
   }
-  // At rest, the machine held where it is: damping and friction rates play no part.
-  for (auto& v : state.velocity) v.setZero();
-  for (auto& v : state.angular_momentum) v.setZero();
-  for (auto& v : state.angular_velocity) v.setZero();
-  state.motions_running = false;
-  std::fill(state.force.begin(), state.force.end(), Vec3::Zero());
-  std::fill(state.torque.begin(), state.torque.end(), Vec3::Zero());
+  state = at_rest(std::move(state));
   StageTimer timer;
   stage.compute(model, state, timer, 0.0);
   std::vector<JointResult> joints;

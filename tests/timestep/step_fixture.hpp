@@ -45,6 +45,18 @@ inline RunFigures run_figures(const Scenario& sc) {
   return run_figures(sc, [](const Simulation&, const std::shared_ptr<Model>&) {});
 }
 
+/// `state` at rest with the machine held where it is and no force summed yet: the state whose
+/// forces the stiffness tests differentiate (damping and friction rates play no part).
+inline State at_rest(State state) {
+  for (auto& v : state.velocity) v.setZero();
+  for (auto& v : state.angular_momentum) v.setZero();
+  for (auto& v : state.angular_velocity) v.setZero();
+  state.motions_running = false;
+  std::fill(state.force.begin(), state.force.end(), Vec3::Zero());
+  std::fill(state.torque.begin(), state.torque.end(), Vec3::Zero());
+  return state;
+}
+
 inline std::vector<std::string> with(std::vector<std::string> overrides, const std::string& more) {
   overrides.push_back(more);
   return overrides;
