@@ -14,9 +14,11 @@ namespace stemsim {
 namespace {
 
 constexpr std::string_view kMagic = "STEMSIM-CHECKPOINT\n";
-constexpr std::uint32_t kFormatVersion = 4;  // 2: motion clock, phase damping, extra columns;
+constexpr std::uint32_t kFormatVersion = 5;  // 2: motion clock, phase damping, extra columns;
                                              // 3: load-driven joint forces; 4: the step
-                                             // length and its extremes (adaptive steps)
+                                             // length and its extremes (adaptive steps);
+                                             // 5: the VTK links frames one entry per link
+                                             // (and the joints' across-axis spring)
 
 nlohmann::json header_json(const CheckpointHeader& h) {
   return {{"stemsim_version", h.version},   {"scenario", h.scenario_name},
