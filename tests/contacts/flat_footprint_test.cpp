@@ -95,6 +95,14 @@ TEST(FlatFootprint, AnAxisOverTheBorderOrTwoPlanesIsLeftToThePerStepPath) {
                            kSkin, all_triangles(box))
                 .kind,
             FlatFootprint::Kind::General);
+  // A curved part: a straw lying across a faceted roller (R 5 mm, 256 facets, axis along z),
+  // touching its side at x = 5 mm, along y.
+  const TriangleMesh roller = make_cylinder_mesh(0.005, 0.02, 256);
+  const Vec3 across(0.005 + kRadius - 1e-4, 0.0, 0.0), along_y(0, 1, 0);
+  EXPECT_EQ(flat_footprint(roller, across - kHalfLength * along_y, across + kHalfLength * along_y, kRadius,
+                           kSkin, all_triangles(roller))
+                .kind,
+            FlatFootprint::Kind::General);
 }
 
 // The axis starts 1.1 mm inside the border (clearance 1.1 mm less its tilt's reach, 0.43 mm)
@@ -107,7 +115,8 @@ TEST(FlatFootprint, QuadratureIsExactWhileItHoldsAndAfterItLapses) {
   const TriangleMesh mesh = make_plate_mesh(kPlate, kPlate, 40, 40);
   const std::vector<int> all = all_triangles(mesh);
   const double along = 2.0 * kHalfLength;
-  const Vec3 dir = Vec3(std::cos(1.3), std::sin(1.3), 0.0).normalized();
+  // Tilted too: the far end 0.3 mm higher than the near one (the overlap falls along the axis).
+  const Vec3 dir = Vec3(std::cos(1.3), std::sin(1.3), 0.3e-3 / along).normalized();
   const Vec3 centre(kPlate - 1.1e-3, 0.05, kRadius - 2e-4);
   const Vec3 start0 = centre - kHalfLength * dir;
   const FlatFootprint fp = flat_footprint(mesh, start0, start0 + along * dir, kRadius, kSkin, all);
