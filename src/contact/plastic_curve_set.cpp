@@ -136,16 +136,6 @@ PlasticCurveSet::State PlasticCurveSet::evaluate(double d, double d_max) const {
   return {v.value, v.slope, v.value * gap / (n_u_ + 1.0)};
 }
 
-PlasticCurveSet::Branch PlasticCurveSet::branch(double d_max) const {
-  Branch b;
-  b.d_max = d_max;
-  b.d_p = residual(d_max);
-  b.gap = d_max - b.d_p;
-  if (elastic(d_max, b.gap)) b.gap = 0.0;  // the virgin curve below d_max too
-  b.f_max = virgin_.force(d_max);
-  return b;
-}
-
 PlasticCurveSet::State PlasticCurveSet::evaluate(double d, const Branch& b) const {
   if (d <= 0.0 || d >= b.d_max) return evaluate(d, b.d_max);
   if (b.gap <= kTinyGap) {  // never loaded past the elastic limit: the virgin curve itself

@@ -69,11 +69,24 @@ class PlasticCurveSet {
     double d_max = 0.0;  // m
     double d_p = 0.0;    // m, residual(d_max)
     double gap = 0.0;    // m, d_max - d_p; 0 while the history is elastic (virgin curve)
-    double f_max = 0.0;  // N/m, f_v(d_max)
+    double f_max = 0.0;  // N/m, f_v(d_max) on an unloading branch (0 while gap is 0)
     /// True if d in (d_p, d_max] follows f_u (else the virgin curve holds there).
     bool unloading() const { return gap > kTinyGap && f_max > 0.0; }
   };
-  Branch branch(double d_max) const;
+  /// Inline: every quadrature point looks its branch up (a call returning the struct through
+  /// memory stalled the loads that read it right after).
+  Branch branch(double d_max) const {
+    Branch b;
+    b.d_max = d_max;
+    b.d_p = residual(d_max);
+    b.gap = d_max - b.d_p;
+    if (elastic(d_max, b.gap)) {
+      b.gap = 0.0;  // the virgin curve below d_max too: f_max is not read (evaluate, unloading())
+      return b;
+    }
+    b.f_max = virgin_.force(d_max);
+    return b;
+  }
   State evaluate(double d, const Branch& branch) const;
   /// zero_force_limit(branch.d_max).
   double zero_force_limit(const Branch& branch) const {

@@ -3,6 +3,8 @@
 // stations_per_segment) at the centres of k equal pieces of its axis; a point of the axis reads
 // d_max interpolated linearly between the two nearest nodes of its stem. History belongs to the
 // stem location: it outlives contacts and every partner sees it.
+#include <cmath>
+
 #include "model/model.hpp"
 #include "model/state.hpp"
 
@@ -24,8 +26,29 @@ struct HistoryAt {
   /// The nearer node's damage flag.
   bool damaged(const State& s) const { return s.damaged[frac < 0.5 ? lo : hi] != 0; }
 };
-/// HistoryAt for the point s (m from the segment's start) of a segment's axis.
-HistoryAt history_at(const Model& model, int segment, double s);
+/// HistoryAt for the point s (m from the segment's start) of a segment's axis. Inline: every
+/// quadrature point of a contact reads it twice.
+inline HistoryAt history_at(const Model& model, int segment, double s) {
+  const int k = model.stations_per_segment;
+  const double l = 2.0 * model.segments.half_length[segment];
+  const double u = s / l * k - 0.5;  // in node spacings from node 0 of the segment
+  const double j = std::floor(u);
+  HistoryAt h;
+  h.lo = segment * k + static_cast<int>(j);
+  h.hi = h.lo + 1;
+  h.frac = u - j;
+  const StemInfo& stem = model.stems[model.segments.stem[segment]];
+  const int first = stem.first_segment * k;
+  const int last = (stem.first_segment + stem.segment_count) * k - 1;
+  if (h.lo < first) {
+    h.lo = h.hi = first;
+    h.frac = 0.0;
+  } else if (h.hi > last) {
+    h.lo = h.hi = last;
+    h.frac = 0.0;
+  }
+  return h;
+}
 /// Most history nodes per segment (scenario simulation.history_stations).
 inline constexpr int kMaxHistoryNodes = SimulationSpec::kMaxHistoryStations;
 /// The d_max of a history node that no contact has reached yet (m): below any signed
