@@ -22,6 +22,8 @@ struct BulkBed {
   double fill_top = 0.03;        // m, top of the fill region
   std::string orientation = "planar";
   double velocity = -0.05;       // m/s, plate ramp
+  std::string profile;           // the plate's motion profile (YAML flow map); "" = the ramp
+  std::string time_step = "auto";
   std::string phases;            // YAML list or "" (no phases)
   std::string bulk = "bulk: {link: plate, area: 0.0484, height_at_zero: 0.035}\n";
   std::string simulation_extra;  // more `simulation:` lines
@@ -42,7 +44,7 @@ inline std::string bulk_scenario(const BulkBed& b) {
 machine: {}
 motion:
   - joint: plate_slide
-    profile: {{type: ramp, velocity: {}}}
+    profile: {}
 {}stems:
   - material: wheat
     count: {}
@@ -55,7 +57,7 @@ motion:
       region: {{box: [[-0.09, -0.09, 0.003], [0.09, 0.09, {}]]}}
       orientation: {}
 {}{}simulation:
-  time_step: auto
+  time_step: {}
   mass_scaling: {}
   gravity: [0, 0, -9.81]
   seed: 3
@@ -63,9 +65,10 @@ motion:
   every: {}
   vtk: false
 {})",
-                     source_path("machines/bulk-box/bulk-box.urdf").string(), b.velocity,
+                     source_path("machines/bulk-box/bulk-box.urdf").string(),
+                     b.profile.empty() ? fmt::format("{{type: ramp, velocity: {}}}", b.velocity) : b.profile,
                      wheat_materials_yaml(), b.count, b.length, b.diameter, b.wall, b.segments, b.fill_top, b.orientation,
-                     b.phases.empty() ? "" : "phases:\n" + b.phases, b.bulk, b.mass_scaling,
+                     b.phases.empty() ? "" : "phases:\n" + b.phases, b.bulk, b.time_step, b.mass_scaling,
                      (b.phases.empty() ? "  duration: 0.01\n" : "") + b.simulation_extra,
                      b.every, b.output_extra);
 }
