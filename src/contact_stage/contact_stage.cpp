@@ -76,17 +76,27 @@ class DemContactStage final : public ContactStage {
   // Candidate triangles of the link contacts, per rebuilding thread, valid until the next rebuild.
   std::vector<ThreadBuffer<std::vector<int>>> triangles_by_thread_;
   std::vector<SegmentAxis> axes_;  // per segment, this step
-  // This step's result per contact: a flag (0 no contact, 1 forces in forces_, 2 touching
-  // without force), and the forces only where they exist (80 % of the candidates do not
-  // touch, most crushed stem pairs touch inside their residual gaps; the gather reads the
-  // flags, not 100-byte results).
+  // This step's result per contact: a flag (kNoContact, kForceFree: touching without force,
+  // or kForcesIn + t: forces in thread t's forces_by_thread_[t] at slot_[k]). The forces are
+  // stored only where they exist: 80 % of the candidates do not touch, most crushed stem pairs
+  // touch inside their residual gaps, and a 100-byte result per candidate was the largest
+  // array per segment (bench/README.md "Scale"). A contact's values do not depend on which thread
+  // computed it, and the gather reads them by contact, so sums stay the same for any thread
+  // count.
   struct ContactForces {
-    Vec3 force_a, torque_a, force_b, torque_b;  // N, N m (ContactResult)
+    Vec3 force_a, torque_a, torque_b;  // N, N m on a, and on the partner (its force is -force_a)
     double lambda;  // 1/s^2, stiffness x both bodies' mobility (adaptive steps)
   };
+  static constexpr std::uint8_t kNoContact = 0, kForceFree = 1, kForcesIn = 2;
+  static constexpr int kMaxForceThreads = 256 - kForcesIn;
   std::vector<double> contact_lambda_;  // per segment (ContactStage::contact_lambda)
   std::vector<std::uint8_t> active_;
-  std::vector<ContactForces> forces_;
+  std::vector<std::int32_t> slot_;
+  std::vector<ThreadBuffer<std::vector<ContactForces>>> forces_by_thread_;
+  const ContactForces* forces_of(std::size_t k) const {
+    if (active_[k] < kForcesIn) return nullptr;
+    return &forces_by_thread_[active_[k] - kForcesIn].items[static_cast<std::size_t>(slot_[k])];
+  }
   // Per contact: the Cundall–Strack spring force it carries (N, world), kept across pair-list
   // rebuilds by the contact's key (segment a, partner segment or link).
   std::vector<Vec3> springs_;
@@ -242,7 +252,7 @@ void DemContactStage::rebuild_contacts(const Model& model, const State& state) {
       },
       seg_offsets_, seg_entries_);
   active_.resize(contact_count());
-  forces_.resize(contact_count());
+  slot_.resize(contact_count());
   carry_springs(old_springs);
   through_.assign(link_contacts_.size(), 0);
   spring_keys_.resize(contact_count());
@@ -334,17 +344,23 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
     const bool adaptive = model.adaptive_time_step;
     history_by_thread_.resize(std::max<std::size_t>(history_by_thread_.size(), threads));
     for (auto& h : history_by_thread_) h.items.clear();
+    if (threads > kMaxForceThreads)
+      throw std::runtime_error(fmt::format("at most {} threads (got {})", kMaxForceThreads, threads));
+    forces_by_thread_.resize(std::max<std::size_t>(forces_by_thread_.size(), threads));
+    for (auto& f : forces_by_thread_) f.items.clear();
     parallel_region(threads, [&] {
       // One quadrature per thread for the whole run: its 256 points (40 kB) constructed every
       // step cost a tenth of a 10-segment step. Every contact overwrites what it reads.
       thread_local AxisQuadrature q;
       ContactResult r;
-      std::vector<HistoryCandidate>& history = history_by_thread_[omp_get_thread_num()].items;
+      const int thread = omp_get_thread_num();
+      std::vector<HistoryCandidate>& history = history_by_thread_[thread].items;
+      std::vector<ContactForces>& forces = forces_by_thread_[thread].items;
 #pragma omp for schedule(dynamic, 1)
       for (long block = 0; block < blocks; ++block) {
         ContactPower sums;
         for (long k = block * kPowerBlock; k < std::min(count, (block + 1) * kPowerBlock); ++k) {
-          active_[k] = 0;
+          active_[k] = kNoContact;
           PartnerMotion partner;
           int a = -1, link = -1;
           ContactLaws laws;
@@ -389,15 +405,16 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
           evaluate_contact(model, state, a, partner, laws, q, dt, &springs_[k], r, history);
           sums.elastic_energy += r.elastic_energy;
           if (!r.active) continue;
-          // 1: forces in forces_[k]; 2: active without force (nothing to gather).
-          active_[k] = r.force_free ? 2 : 1;
+          // Forces in this thread's list, or active without force (nothing to gather).
+          active_[k] = r.force_free ? kForceFree : static_cast<std::uint8_t>(kForcesIn + thread);
           if (!r.force_free) {
             double lambda = 0.0;
             if (adaptive) {
               const auto& mobility = model.step_bounds.mobility;
               lambda = r.stiffness * (mobility[a] + (link < 0 ? mobility[pairs[k].b] : 0.0));
             }
-            forces_[k] = {r.force_a, r.torque_a, r.force_b, r.torque_b, lambda};
+            slot_[k] = static_cast<std::int32_t>(forces.size());
+            forces.push_back({r.force_a, r.torque_a, r.torque_b, lambda});
           }
           ++sums.contact_count;
           sums.elastic_absorbed += r.elastic_power;
@@ -447,15 +464,15 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
     double lambda = 0.0;
     for (int e = seg_offsets_[s]; e < seg_offsets_[s + 1]; ++e) {
       const int k = seg_entries_[e] / 2;
-      if (active_[k] != 1) continue;
-      const ContactForces& r = forces_[k];
-      lambda += r.lambda;
+      const ContactForces* r = forces_of(static_cast<std::size_t>(k));
+      if (!r) continue;
+      lambda += r->lambda;
       if (seg_entries_[e] % 2 == 0) {
-        f += r.force_a;
-        t += r.torque_a;
+        f += r->force_a;
+        t += r->torque_a;
       } else {
-        f += r.force_b;
-        t += r.torque_b;
+        f -= r->force_a;  // Newton's third law: the partner's force
+        t += r->torque_b;
       }
     }
     state.force[s] += f;
@@ -474,9 +491,10 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
   for (LinkLoad& l : link_loads_) l = LinkLoad{};
   for (std::size_t k = stem_contact_count_; k < contact_count(); ++k) {
     const int sensor = link_sensor_[link_contacts_[k - stem_contact_count_].link];
-    if (active_[k] != 1 || sensor < 0) continue;
-    link_loads_[sensor].force += forces_[k].force_b;
-    link_loads_[sensor].torque += forces_[k].torque_b;
+    const ContactForces* r = forces_of(k);
+    if (!r || sensor < 0) continue;
+    link_loads_[sensor].force -= r->force_a;
+    link_loads_[sensor].torque += r->torque_b;
   }
 }
 
