@@ -1,10 +1,13 @@
 // Bulk pressure rises monotonically with density on loading (issue 11's test list): a bed of 40
 // wheat straws in the bulk box, settled, then pressed slowly enough to stay quasi-static (true
-// gravity, mass scaling 100, the plate at 0.036 m/s once it nears the bed) from its first
-// contact to ~160 kg/m^3. The loading record is cut into eight equal density bins from the
-// first contact to the densest record: the mean pressure of each bin is above the one before
-// (single records may dip when a straw slips: that is the bed, not the law). The record is
-// quasi-static where the bed carries load, and the summary's Faborode fit describes it.
+// gravity, mass scaling 100, the plate at 0.033 m/s once it nears the bed) from its first
+// contact to ~100 kg/m^3 (the plate 4 mm above the floor). The loading record is cut into
+// eight equal density bins from the first contact to the densest record: the mean pressure of
+// each bin is above the one before (single records may dip when a straw slips: that is the
+// bed, not the law). The record is quasi-static where the bed carries load, the summary's
+// Faborode fit describes it, and the energy balance closes within 1 % (32 history nodes per
+// 17.5 mm segment: at 8 the nodes book 14 % more plastic work than the forces did on the short
+// crossing chords, balance 0.047; README "Phases, bulk compression").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,16 +33,16 @@ struct LoadingRecord {
 
 TEST(QuasiStaticLoading, BulkPressureRisesWithDensityFromFirstContactToTheDensestBed) {
 #ifdef BULK_TESTS_SANITIZED
-  // 15 s in Release, minutes under the sanitizers; the bulk columns themselves are checked there
+  // 18 s in Release, minutes under the sanitizers; the bulk columns themselves are checked there
   // by BulkColumns.
   GTEST_SKIP() << "Release-only run (see the comment)";
 #endif
   TempDir dir("quasi-static-loading");
   {
     std::ofstream path(dir / "plate.csv");
-    // Down 18 mm in 0.05 s to just above the settled bed, then 14.5 mm in 0.4 s (to 2.5 mm
-    // above the floor).
-    path << "time,position\n0,0\n0.05,-0.018\n0.45,-0.0325\n";
+    // Down 18 mm in 0.05 s to just above the settled bed, then 13 mm in 0.4 s (to 4 mm above
+    // the floor).
+    path << "time,position\n0,0\n0.05,-0.018\n0.45,-0.031\n";
   }
   BulkBed b;
   b.count = 40;
@@ -51,7 +54,7 @@ TEST(QuasiStaticLoading, BulkPressureRisesWithDensityFromFirstContactToTheDenses
   b.phases =
       "  - {name: settle, until: {kinetic_to_elastic: 1.0e-2, max_time: 0.05}, global_damping: 10}\n"
       "  - {name: compress, duration: 0.45}\n";
-  b.simulation_extra = "  history_stations: 8\n";
+  b.simulation_extra = "  history_stations: 32\n";
   b.every = 0.002;
   const auto file = dir.write("bed.yaml", bulk_scenario(b));
   const CliResult r = run_stemsim_args({"run", file.string(), "--out", (dir / "out").string(), "--quiet"});
@@ -108,6 +111,8 @@ TEST(QuasiStaticLoading, BulkPressureRisesWithDensityFromFirstContactToTheDenses
   std::ifstream in(dir / "out" / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_GT(s.at("faborode").at("r2").get<double>(), 0.95);
+  // Conservation of energy (physics.md §5): work in = stored + dissipated.
+  EXPECT_LT(s.at("energy").at("balance_error").get<double>(), 0.01);
 }
 
 }  // namespace
