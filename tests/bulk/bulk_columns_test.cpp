@@ -38,26 +38,17 @@ TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
   const double mass = b.count * 1500.0 * std::numbers::pi * (R * R - Ri * Ri) * b.length;
   const double area = 0.0484, h0 = 0.035;
 
-  std::ifstream csv(dir / "out" / "sensors.csv");
-  std::string line;
-  ASSERT_TRUE(std::getline(csv, line));
-  const std::vector<std::string> header = csv_cells(line);
-  auto col = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    EXPECT_NE(it, header.end()) << name;
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t position = col("plate.position"), fz = col("plate.fz"),
-                    density = col("bulk.density"), pressure = col("bulk.pressure"),
-                    travel = col("bulk.travel");
-  col("kinetic_to_elastic");
+  const SensorsCsv csv = read_sensors_csv(dir / "out" / "sensors.csv");
+  const std::size_t position = csv.column("plate.position"), fz = csv.column("plate.fz"),
+                    density = csv.column("bulk.density"), pressure = csv.column("bulk.pressure"),
+                    travel = csv.column("bulk.travel");
+  csv.column("kinetic_to_elastic");
   int rows = 0;
   double peak = 0.0, last_density = 0.0;
-  while (std::getline(csv, line)) {
-    const std::vector<std::string> cells = csv_cells(line);
+  for (const std::vector<std::string>& cells : csv.rows) {
     const double q = std::stod(cells[position]);
     const double expected = mass / (area * (h0 - (-q)));
-    EXPECT_NEAR(std::stod(cells[density]), expected, 1e-12 * expected) << line;
+    EXPECT_NEAR(std::stod(cells[density]), expected, 1e-12 * expected) << "record " << rows;
     EXPECT_NEAR(std::stod(cells[travel]), -q, 1e-15);
     const double p = std::stod(cells[fz]) / area;
     EXPECT_NEAR(std::stod(cells[pressure]), p, 1e-9 * std::abs(p) + 1e-12);

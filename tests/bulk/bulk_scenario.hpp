@@ -3,7 +3,11 @@
 // (machines/bulk-box), laws and machine named by absolute paths, settings given here.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,6 +41,28 @@ inline std::vector<std::string> csv_cells(const std::string& line) {
   std::stringstream ss(line);
   for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
   return out;
+}
+
+/// A run's sensors.csv as text: its header and the cells of every record.
+struct SensorsCsv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  /// The index of column `name`; throws if the header has none (the test then fails naming it).
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error("sensors.csv has no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  }
+};
+
+inline SensorsCsv read_sensors_csv(const std::filesystem::path& file) {
+  std::ifstream csv(file);
+  if (!csv) throw std::runtime_error("cannot read " + file.string());
+  SensorsCsv t;
+  std::string line;
+  if (std::getline(csv, line)) t.header = csv_cells(line);
+  while (std::getline(csv, line)) t.rows.push_back(csv_cells(line));
+  return t;
 }
 
 inline std::string bulk_scenario(const BulkBed& b) {

@@ -60,22 +60,12 @@ TEST(QuasiStaticLoading, BulkPressureRisesWithDensityFromFirstContactToTheDenses
   const CliResult r = run_stemsim_args({"run", file.string(), "--out", (dir / "out").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output << r.err;
 
-  std::ifstream csv(dir / "out" / "sensors.csv");
-  std::string line;
-  ASSERT_TRUE(std::getline(csv, line));
-  const std::vector<std::string> header = csv_cells(line);
-  auto col = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    EXPECT_NE(it, header.end()) << name;
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t density = col("bulk.density"), pressure = col("bulk.pressure"),
-                    ratio = col("kinetic_to_elastic");
+  const SensorsCsv csv = read_sensors_csv(dir / "out" / "sensors.csv");
+  const std::size_t density = csv.column("bulk.density"), pressure = csv.column("bulk.pressure"),
+                    ratio = csv.column("kinetic_to_elastic");
   std::vector<LoadingRecord> rows;
-  while (std::getline(csv, line)) {
-    const std::vector<std::string> cells = csv_cells(line);
+  for (const std::vector<std::string>& cells : csv.rows)
     rows.push_back({std::stod(cells[density]), std::stod(cells[pressure]), std::stod(cells[ratio])});
-  }
   // Loading: from the first record with a force on the plate to the densest one.
   const auto first = std::find_if(rows.begin(), rows.end(), [](const LoadingRecord& x) { return x.pressure > 0.0; });
   ASSERT_NE(first, rows.end()) << "the plate never reached the bed";
