@@ -9,6 +9,7 @@
 #include "app/fit_command.hpp"
 #include "app/sweep_command.hpp"
 #include "core/input_error.hpp"
+#include "core/parallel.hpp"
 #include "sim/simulation.hpp"
 
 int main(int argc, char** argv) {
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.overrides, "Override a scenario value: key.path=value")
       ->take_all();
   run_cmd->add_option("--threads", run.threads, "Threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, kMaxThreads));
   run_cmd->add_flag("--quiet", run.quiet, "No progress and no summary lines");
   auto* resume_opt = run_cmd->add_option(
       "--resume", run.resume, "Continue the run of this scenario from a checkpoint (bit-identical)");
@@ -43,7 +44,7 @@ int main(int argc, char** argv) {
   regress_cmd->add_option("paths", regress.paths, "Scenario files or folders")->required();
   regress_cmd->add_option("--out", regress.out_dir, "Output folder (default: regress-out)");
   regress_cmd->add_option("--threads", regress.threads, "Threads per run (default: cores / jobs)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, kMaxThreads));
   regress_cmd->add_option("--jobs", regress.jobs, "Scenarios run in parallel (default 1)")
       ->check(CLI::PositiveNumber);
   regress_cmd->add_option("--junit", regress.junit, "Write JUnit XML to this file");
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--jobs", sweep.jobs, "Runs in parallel (default 1)")
       ->check(CLI::PositiveNumber);
   sweep_cmd->add_option("--threads", sweep.threads, "Threads per run (default: cores / jobs)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, kMaxThreads));
   sweep_cmd->add_flag("--list", sweep.list, "Print the combinations, one a line, and exit");
   sweep_cmd->add_option("--index", sweep.index, "Run only combination K (0-based; job arrays)")
       ->check(CLI::NonNegativeNumber);

@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "core/parallel.hpp"
@@ -13,7 +15,10 @@ ThreadChoice choose_threads(int requested, std::size_t segments) {
   if (segments < static_cast<std::size_t>(kParallelMinItems)) {
     return {1, fmt::format("automatic: {} segments < {}", segments, kParallelMinItems)};
   }
-  const int all = omp_get_max_threads();
+  const int available = omp_get_max_threads();
+  const int all = std::min(available, kMaxThreads);  // OMP_NUM_THREADS may ask for more
+  if (all < available)
+    return {all, fmt::format("automatic: {} segments, {} of {} threads (the most a run uses)", segments, all, available)};
   return {all, fmt::format("automatic: {} segments, {} threads available", segments, all)};
 }
 

@@ -14,11 +14,12 @@ namespace stemsim {
 namespace {
 
 constexpr std::string_view kMagic = "STEMSIM-CHECKPOINT\n";
-constexpr std::uint32_t kFormatVersion = 5;  // 2: motion clock, phase damping, extra columns;
+constexpr std::uint32_t kFormatVersion = 6;  // 2: motion clock, phase damping, extra columns;
                                              // 3: load-driven joint forces; 4: the step
                                              // length and its extremes (adaptive steps);
                                              // 5: the VTK links frames one entry per link
-                                             // (and the joints' across-axis spring)
+                                             // (and the joints' across-axis spring);
+                                             // 6: the friction springs' stored energy
 
 nlohmann::json header_json(const CheckpointHeader& h) {
   return {{"stemsim_version", h.version},   {"scenario", h.scenario_name},
@@ -76,9 +77,10 @@ void put_state(BinaryWriter& w, const State& s) {
   for (const double v : {s.time_step, s.stable_limit_now, s.shortest_step, s.longest_step}) w.put(v);
   w.tag("ENER");
   const EnergyLedger& e = s.energy;
-  for (const double v : {e.kinetic, e.elastic_joints, e.elastic_contacts, e.dissipated_damping,
-                         e.dissipated_friction, e.friction_work, e.dissipated_plastic,
-                         e.dissipated_fracture, e.external_work, e.initial_total})
+  for (const double v : {e.kinetic, e.elastic_joints, e.elastic_contacts, e.elastic_friction,
+                         e.dissipated_damping, e.dissipated_friction, e.friction_work,
+                         e.dissipated_plastic, e.dissipated_fracture, e.external_work,
+                         e.initial_total})
     w.put(v);
 }
 
@@ -109,9 +111,10 @@ void get_state(BinaryReader& r, State& s) {
   for (double* v : {&s.time_step, &s.stable_limit_now, &s.shortest_step, &s.longest_step}) r.get(*v);
   r.tag("ENER");
   EnergyLedger& e = s.energy;
-  for (double* v : {&e.kinetic, &e.elastic_joints, &e.elastic_contacts, &e.dissipated_damping,
-                    &e.dissipated_friction, &e.friction_work, &e.dissipated_plastic,
-                    &e.dissipated_fracture, &e.external_work, &e.initial_total})
+  for (double* v : {&e.kinetic, &e.elastic_joints, &e.elastic_contacts, &e.elastic_friction,
+                    &e.dissipated_damping, &e.dissipated_friction, &e.friction_work,
+                    &e.dissipated_plastic, &e.dissipated_fracture, &e.external_work,
+                    &e.initial_total})
     r.get(*v);
 }
 

@@ -88,7 +88,7 @@ class DemContactStage final : public ContactStage {
     double lambda;  // 1/s^2, stiffness x both bodies' mobility (adaptive steps)
   };
   static constexpr std::uint8_t kNoContact = 0, kForceFree = 1, kForcesIn = 2;
-  static constexpr int kMaxForceThreads = 256 - kForcesIn;
+  static_assert(kMaxThreads <= 256 - kForcesIn, "a thread's tag must fit active_'s byte");
   std::vector<double> contact_lambda_;  // per segment (ContactStage::contact_lambda)
   std::vector<std::uint8_t> active_;
   std::vector<std::int32_t> slot_;
@@ -344,8 +344,8 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
     const bool adaptive = model.adaptive_time_step;
     history_by_thread_.resize(std::max<std::size_t>(history_by_thread_.size(), threads));
     for (auto& h : history_by_thread_) h.items.clear();
-    if (threads > kMaxForceThreads)
-      throw std::runtime_error(fmt::format("at most {} threads (got {})", kMaxForceThreads, threads));
+    if (threads > kMaxThreads)  // choose_threads and --threads keep to it (app/thread_choice.hpp)
+      throw std::logic_error(fmt::format("at most {} threads (got {})", kMaxThreads, threads));
     forces_by_thread_.resize(std::max<std::size_t>(forces_by_thread_.size(), threads));
     for (auto& f : forces_by_thread_) f.items.clear();
     parallel_region(threads, [&] {

@@ -13,6 +13,10 @@ namespace stemsim {
 /// than a small stem's whole step.
 inline constexpr long kParallelMinItems = 2048;
 
+/// Most threads a run may use: the contact stage tags each contact's force list with its
+/// thread in one byte (contact_stage.cpp). `--threads` is checked against it when it is read.
+inline constexpr int kMaxThreads = 254;
+
 /// Runs body() on a team of `threads` threads (an OpenMP parallel region; inside, `omp for`,
 /// `omp barrier` and `omp single` share the work), or directly on this thread when threads <= 1.
 /// A region is never entered for one thread: in this VM even `#pragma omp parallel if(false)`

@@ -11,6 +11,7 @@ struct EnergyLedger {
   double kinetic = 0.0;          // J
   double elastic_joints = 0.0;   // J, bond springs
   double elastic_contacts = 0.0; // J, recoverable contact energy
+  double elastic_friction = 0.0; // J, what the friction springs (Cundall–Strack) store now
   double dissipated_damping = 0.0;   // J, joint + contact + global damping
   double dissipated_friction = 0.0;  // J: friction work less what its springs store now
   double friction_work = 0.0;        // J, work of friction on the relative motion so far
@@ -18,7 +19,9 @@ struct EnergyLedger {
   double dissipated_fracture = 0.0;  // J, bending energy released when joints lose stiffness
   double external_work = 0.0;        // J, gravity, point loads and machines on the stems
   double initial_total = 0.0;        // J, kinetic + elastic at t = 0
-  double elastic() const { return elastic_joints + elastic_contacts; }
+  /// Stored and recoverable: the bonds, the normal contacts and the friction springs (the
+  /// springs' energy is friction work not yet dissipated: left out, the balance would miss it).
+  double elastic() const { return elastic_joints + elastic_contacts + elastic_friction; }
   double dissipated() const {
     return dissipated_damping + dissipated_friction + dissipated_plastic + dissipated_fracture;
   }

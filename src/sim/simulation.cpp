@@ -111,6 +111,7 @@ void Simulation::compute_forces(double dt) {
     // Spring friction stores energy in its springs: the dissipated part is its work less that.
     e.friction_work += p.friction * dt;
     e.dissipated_friction = e.friction_work - p.tangential_energy;
+    e.elastic_friction = p.tangential_energy;
     e.elastic_contacts = p.elastic_energy;
   }
   timer_.time(Stage::Joints, [&] {

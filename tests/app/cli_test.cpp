@@ -141,6 +141,32 @@ TEST_F(Cli, ThreadCountIsChosenForTheModelUnlessForced) {
   EXPECT_EQ(summary_of("1", large, "big1", "")["threads"], 1);
 }
 
+// A run uses at most 254 threads (the contact stage tags each force list with its thread in a
+// byte): more is refused when the option is read, exit 2 naming --threads, before any output;
+// OMP_NUM_THREADS above it is capped, and the choice says so.
+TEST_F(Cli, MoreThreadsThanARunCanUseAreRefusedOrCapped) {
+  const fs::path small = write("bed.yaml", kFallingBed);
+  const fs::path out = dir_ / "too-many";
+  const CliResult r = run_stemsim("run " + small.string() + " --quiet --threads 300 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE((r.output + r.err).find("--threads"), std::string::npos) << r.output << r.err;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  std::string big = kFallingBed;
+  big.replace(big.find("count: 12"), 9, "count: 525");
+  big.replace(big.find("[[0, 0, 0], [0.03, 0.03, 0.025]]"), 32, "[[0, 0, 0], [0.5, 0.5, 0.5]]");
+  big.replace(big.find("duration: 0.004"), 15, "duration: 0.000005");
+  const fs::path large = write("big.yaml", big);
+  const fs::path capped = dir_ / "capped";
+  setenv("OMP_NUM_THREADS", "300", 1);  // the child inherits it
+  const CliResult c = run_stemsim("run " + large.string() + " --quiet --out " + capped.string());
+  unsetenv("OMP_NUM_THREADS");
+  ASSERT_EQ(c.exit_code, 0) << c.output << c.err;
+  const auto summary = nlohmann::json::parse(read_text(capped / "summary.json"));
+  EXPECT_EQ(summary["threads"], 254);
+  EXPECT_NE(summary["extra"]["thread_choice"].get<std::string>().find("254 of 300"), std::string::npos)
+      << summary["extra"]["thread_choice"];
+}
+
 TEST_F(Cli, MalformedYamlNamesFileAndLineWithExitCode2) {
   const fs::path sc = write("broken.yaml", "name: x\nstems: [\n  {material: a\n");
   const CliResult r = run_stemsim("check " + sc.string());

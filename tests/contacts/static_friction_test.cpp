@@ -143,6 +143,28 @@ TEST(StaticFriction, APileOfStemsOnAPlateTiltedBelowItsAngleOfReposeStaysPut) {
   EXPECT_GT(spread, kSanitized ? 10e-6 : 20e-6);
 }
 
+TEST(StaticFriction, TheSpringsThatHoldAStrawOnATiltedPlateStoreTheirEnergyInTheBalance) {
+  // The straw at rest on the 10 deg slope: its friction springs carry the weight's component
+  // along the slope, F_t = m g sin a, and store F_t^2 / (2 k_t) with k_t = (2/7) k_e L (the
+  // Cundall-Strack ratio on the tangent normal stiffness of a flat line contact of length L,
+  // on the elastic slope k_e of the wheat-steel law: the overlap is ~8 nm). That energy is
+  // gravity's work not yet dissipated: the energy balance counts it as stored, so it closes
+  // within a tenth of it (left out, the balance would be off by all of it).
+  const double a = 10.0 * std::numbers::pi / 180.0;
+  Simulation sim = incline_run(10.0, 1.0);
+  run_until(sim, kSanitized ? 0.005 : 0.02);
+  const double R = 1.75e-3, r = 1.25e-3, L = 0.05, density = 1500.0;  // the scenario's straw
+  const double mass = density * std::numbers::pi * (R * R - r * r) * L;  // kg
+  const double k_e = 9.0e6;                                              // N/m^2, wheat-steel.yaml
+  const double f_t = mass * kG * std::sin(a);
+  const double expected = f_t * f_t / (2.0 * (2.0 / 7.0) * k_e * L);  // J
+  const EnergyLedger& e = sim.state().energy;
+  std::printf("[measured] spring energy %.4g J (expected %.4g J), imbalance %.3g J, external work %.4g J\n",
+              e.elastic_friction, expected, e.imbalance(), e.external_work);
+  EXPECT_NEAR(e.elastic_friction, expected, 0.1 * expected);
+  EXPECT_LT(std::abs(e.imbalance()), 0.1 * expected);
+}
+
 TEST(StaticFriction, WernerHaffFrictionCreepsWhereTheSpringHolds) {
   // The same straw and tilt with the seed's viscous-limited law (no static part): it creeps at
   // F_t / gamma_t (~30 um/s here at mass scaling 100), while the spring holds it: over the same
