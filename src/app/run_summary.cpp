@@ -91,7 +91,7 @@ Summary make_summary(const Scenario& sc, const Simulation& sim, const SensorLog&
   out.energy.kinetic = e.kinetic;
   out.energy.elastic = e.elastic();
   out.energy.damping = e.dissipated_damping;
-  out.energy.friction = e.dissipated_friction;
+  out.energy.friction = e.dissipated_friction();
   out.energy.plastic = e.dissipated_plastic;
   out.energy.fracture = e.dissipated_fracture;
   out.energy.external_work = e.external_work;

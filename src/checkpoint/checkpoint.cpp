@@ -78,7 +78,7 @@ void put_state(BinaryWriter& w, const State& s) {
   w.tag("ENER");
   const EnergyLedger& e = s.energy;
   for (const double v : {e.kinetic, e.elastic_joints, e.elastic_contacts, e.elastic_friction,
-                         e.dissipated_damping, e.dissipated_friction, e.friction_work,
+                         e.dissipated_damping, e.friction_work,
                          e.dissipated_plastic, e.dissipated_fracture, e.external_work,
                          e.initial_total})
     w.put(v);
@@ -112,7 +112,7 @@ void get_state(BinaryReader& r, State& s) {
   r.tag("ENER");
   EnergyLedger& e = s.energy;
   for (double* v : {&e.kinetic, &e.elastic_joints, &e.elastic_contacts, &e.elastic_friction,
-                    &e.dissipated_damping, &e.dissipated_friction, &e.friction_work,
+                    &e.dissipated_damping, &e.friction_work,
                     &e.dissipated_plastic, &e.dissipated_fracture, &e.external_work,
                     &e.initial_total})
     r.get(*v);

@@ -13,7 +13,6 @@ struct EnergyLedger {
   double elastic_contacts = 0.0; // J, recoverable contact energy
   double elastic_friction = 0.0; // J, what the friction springs (Cundall–Strack) store now
   double dissipated_damping = 0.0;   // J, joint + contact + global damping
-  double dissipated_friction = 0.0;  // J: friction work less what its springs store now
   double friction_work = 0.0;        // J, work of friction on the relative motion so far
   double dissipated_plastic = 0.0;   // J
   double dissipated_fracture = 0.0;  // J, bending energy released when joints lose stiffness
@@ -22,8 +21,10 @@ struct EnergyLedger {
   /// Stored and recoverable: the bonds, the normal contacts and the friction springs (the
   /// springs' energy is friction work not yet dissipated: left out, the balance would miss it).
   double elastic() const { return elastic_joints + elastic_contacts + elastic_friction; }
+  /// J: friction work less what its springs store now.
+  double dissipated_friction() const { return friction_work - elastic_friction; }
   double dissipated() const {
-    return dissipated_damping + dissipated_friction + dissipated_plastic + dissipated_fracture;
+    return dissipated_damping + dissipated_friction() + dissipated_plastic + dissipated_fracture;
   }
   /// E_kin + E_el + E_diss - W_ext - E_0: zero for a closed balance (physics.md §5).
   double imbalance() const { return kinetic + elastic() + dissipated() - external_work - initial_total; }

@@ -110,7 +110,6 @@ void Simulation::compute_forces(double dt) {
     e.dissipated_damping += p.damping * dt;
     // Spring friction stores energy in its springs: the dissipated part is its work less that.
     e.friction_work += p.friction * dt;
-    e.dissipated_friction = e.friction_work - p.tangential_energy;
     e.elastic_friction = p.tangential_energy;
     e.elastic_contacts = p.elastic_energy;
   }

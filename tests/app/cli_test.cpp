@@ -110,6 +110,16 @@ TEST_F(Cli, RunWritesSummaryWithEnergyBalanceAndStageTimes) {
   EXPECT_TRUE(fs::exists(out / "stems.csv"));
 }
 
+/// The falling bed widened to 2100 free-falling segments (no contacts), run for a few steps: a
+/// model big enough for all threads.
+std::string large_falling_bed() {
+  std::string big = kFallingBed;
+  big.replace(big.find("count: 12"), 9, "count: 525");
+  big.replace(big.find("[[0, 0, 0], [0.03, 0.03, 0.025]]"), 32, "[[0, 0, 0], [0.5, 0.5, 0.5]]");
+  big.replace(big.find("duration: 0.004"), 15, "duration: 0.000005");
+  return big;
+}
+
 // issue 13: without --threads a small model runs on one thread (its loops are serial below
 // 2048 segments, a fork/join only costs), a model of 2048 segments or more on all threads
 // OpenMP allows (OMP_NUM_THREADS); --threads forces the count. The choice is reported.
@@ -132,11 +142,7 @@ TEST_F(Cli, ThreadCountIsChosenForTheModelUnlessForced) {
   EXPECT_EQ(forced["threads"], 2);
   EXPECT_EQ(forced["extra"]["thread_choice"], "--threads");
   // 2100 free-falling segments, no contacts: all threads OpenMP allows.
-  std::string big = kFallingBed;
-  big.replace(big.find("count: 12"), 9, "count: 525");
-  big.replace(big.find("[[0, 0, 0], [0.03, 0.03, 0.025]]"), 32, "[[0, 0, 0], [0.5, 0.5, 0.5]]");
-  big.replace(big.find("duration: 0.004"), 15, "duration: 0.000005");
-  const fs::path large = write("big.yaml", big);
+  const fs::path large = write("big.yaml", large_falling_bed());
   EXPECT_EQ(summary_of("2", large, "big2", "")["threads"], 2);
   EXPECT_EQ(summary_of("1", large, "big1", "")["threads"], 1);
 }
@@ -151,11 +157,7 @@ TEST_F(Cli, MoreThreadsThanARunCanUseAreRefusedOrCapped) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE((r.output + r.err).find("--threads"), std::string::npos) << r.output << r.err;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
-  std::string big = kFallingBed;
-  big.replace(big.find("count: 12"), 9, "count: 525");
-  big.replace(big.find("[[0, 0, 0], [0.03, 0.03, 0.025]]"), 32, "[[0, 0, 0], [0.5, 0.5, 0.5]]");
-  big.replace(big.find("duration: 0.004"), 15, "duration: 0.000005");
-  const fs::path large = write("big.yaml", big);
+  const fs::path large = write("big.yaml", large_falling_bed());
   const fs::path capped = dir_ / "capped";
   setenv("OMP_NUM_THREADS", "300", 1);  // the child inherits it
   const CliResult c = run_stemsim("run " + large.string() + " --quiet --out " + capped.string());
