@@ -44,6 +44,17 @@ inline double quadratic_min(double A, double B, double C, double lo, double hi) 
   return best;
 }
 
+/// Where in [lo, hi] A s^2 + 2 B s + C takes its minimum (A >= 0; the lower end on a tie).
+inline double quadratic_argmin(double A, double B, double C, double lo, double hi) {
+  auto value = [&](double s) { return (A * s + 2.0 * B) * s + C; };
+  double best_s = value(hi) < value(lo) ? hi : lo;
+  if (A > 1e-18) {
+    const double s = -B / A;
+    if (s > lo && s < hi && value(s) < value(best_s)) best_s = s;
+  }
+  return best_s;
+}
+
 /// The pieces of [lo, hi] between the history nodes of `segment` (and lo, hi), each with its
 /// 2-point Gauss nodes (the midpoint where the overlap is linear): calls emit(s, weight) in
 /// increasing s.

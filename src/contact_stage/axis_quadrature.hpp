@@ -57,6 +57,10 @@ struct AxisPoint {
   // Stem pairs: the share of the point where the partner is a stem end bearing axially (c^2
   // above): the run's own stem takes the whole overlap there.
   double rigid_partner = 0.0;
+  // Cap points: the stem end they face (index into AxisQuadrature::cap_ends, kNoEnd: none)
+  // and the weight without the factor sin^2 theta + c^2 (m), for the blend's own forces.
+  std::uint8_t cap_end = kNoEnd;
+  double cap_base_weight = 0.0;
   // Factor on the deformation the point writes into its stem's history (cap points:
   // min(1, sin^2 theta + c^2), so a cap that carries nothing crushes nothing; else 1).
   double history_share = 1.0;
@@ -65,9 +69,32 @@ struct AxisPoint {
   double end_stiffness = 0.0;
   std::uint8_t run = 0;         // index into AxisQuadrature::runs
   static constexpr std::uint8_t kNoRun = 255;
+  static constexpr std::uint8_t kNoEnd = 255;
 };
 
-/// The points of one integration direction, in increasing s along the run's own axis.
+/// The rate of a geometric quantity of a stem pair under the rigid motions of its two segments:
+/// dq/dt = v_own . v + w_own . w + v_other . v' + w_other . w' (v, w: the first segment's
+/// centre velocity and angular velocity, v', w': the other's). A force that makes U(q) a
+/// potential is -dU/dq times these (the force on the first segment -dU/dq v_own, ...).
+struct GeometryRate {
+  Vec3 v_own = Vec3::Zero(), w_own = Vec3::Zero();
+  Vec3 v_other = Vec3::Zero(), w_other = Vec3::Zero();
+};
+
+/// A free stem end E of one segment of a pair (the "owner") within reach of the other's axis:
+/// the rates of its c = -u_out . N and of its cap's overlap, owner first. The cap blend's weight
+/// (sin^2 theta + c^2), its rigid share c^2 and a run's share 1 - c^2 rho make the stored energy
+/// depend on c, theta and rho, so the contact carries -dU/dc grad c (and the like) besides the
+/// points' normal forces: without them the blend would do no work while its energy changes (a
+/// crossing near an end gained 0.05 J that way in a 40-straw bed).
+struct CapEndRate {
+  bool present = false;
+  std::uint8_t owner_side = 0;  // 0: the end is segment a's, 1: b's
+  double c = 0.0;
+  GeometryRate cos_rate;   // dc/dt
+  GeometryRate deep_rate;  // d(overlap of the cap with the partner capsule)/dt
+};
+
 struct AxisRun {
   std::uint8_t side = 0;  // 0: along a's axis (own stem a), 1: along b's axis (own stem b)
   int segment = -1;       // the segment whose axis the run follows
@@ -82,6 +109,15 @@ struct AxisRun {
   // Factor on the deformation the run writes into its stem's history (1 - c^2 rho or 1 - w at
   // a stem end bearing axially, else 1; the points' weights carry it too).
   double share = 1.0;
+  // Stem pairs with share = 1 - c^2 rho < 1: the own end that sets it (index into
+  // AxisQuadrature::cap_ends), rho = cap overlap / deepest overlap of the run (clamped at 1:
+  // rho_capped), the deepest overlap (m) and its rate (own segment first), for the forces of
+  // the share's geometry.
+  int share_end = -1;
+  double share_rho = 0.0;
+  bool rho_capped = false;
+  double share_deepest = 0.0;
+  GeometryRate deepest_rate;
 };
 
 struct AxisQuadrature {
@@ -97,11 +133,20 @@ struct AxisQuadrature {
   /// Every point's normal is one plane's (a segment over a flat region of a mesh): the normals
   /// do not turn as the segment moves, so the contact has no geometric stiffness.
   bool constant_normal = false;
+  /// Stem pairs: the free ends within reach (0, 1: a's at s = 0, l; 2, 3: b's) and the axes'
+  /// u_a . u_b and u_a x u_b, for the forces of the cap blend (CapEndRate).
+  std::array<CapEndRate, 4> cap_ends;
+  double axis_cos = 0.0;
+  Vec3 axis_cross = Vec3::Zero();
+  bool any_cap_point = false;
+  bool any_share = false;  // a run has share < 1 (AxisRun::share_end)
   void clear() {
     count = 0;
     run_count = 0;
     deepest = 0.0;
     constant_normal = false;
+    any_cap_point = false;
+    any_share = false;
   }
 };
 

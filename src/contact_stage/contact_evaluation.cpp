@@ -17,6 +17,11 @@ struct NormalSums {
   double force = 0.0;      // N, sum of the point forces
   double stiffness = 0.0;  // N/m
   double energy = 0.0;     // J
+  // Stem-pair cap blend: dU/dc of each free end in reach (q.cap_ends) and dU/d(sin^2 theta),
+  // J, for the forces of the blend's geometry (CapEndRate).
+  std::array<double, 4> energy_per_cap_cos{};
+  double energy_per_sin2 = 0.0;
+  std::array<double, AxisQuadrature::kMaxRuns> run_energy{};  // J, of each run's points
 };
 
 /// One side's curve branch under the history read at a point, looked up again only when the
@@ -147,14 +152,28 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
         e = split.state1.energy + split.state2.energy;
         own[i] = along_b ? split.d2 : split.d1;
       }
+      double e_alone = e;  // J/m, the run's own stem taking the whole overlap
       if (rigid > 0.0) {
         // Share c^2 of the point: the run's own stem takes the whole overlap (axis_quadrature.hpp).
         const PointBranch& side = along_b ? side_b : side_a;
         const PlasticCurveSet::State alone = side.curves->evaluate(p.overlap, side.branch);
+        e_alone = alone.energy;
         f = (1.0 - rigid) * f + rigid * alone.force;
         k = (1.0 - rigid) * k + rigid * alone.slope;
-        e = (1.0 - rigid) * e + rigid * alone.energy;
         own[i] = (1.0 - rigid) * own[i] + rigid * p.overlap;
+      }
+      if (p.cap_end != AxisPoint::kNoEnd) {
+        // The point's energy w0 (sin^2 theta + c^2) ((1 - c^2) e_series + c^2 e_alone): its
+        // derivatives in c and sin^2 theta (axis_quadrature.hpp, CapEndRate).
+        const double c = q.cap_ends[p.cap_end].c;
+        const double blended = (1.0 - rigid) * e + rigid * e_alone;
+        const double factor = p.weight > 0.0 && p.cap_base_weight > 0.0 ? p.weight / p.cap_base_weight : 0.0;
+        sums.energy_per_cap_cos[p.cap_end] +=
+            p.cap_base_weight * 2.0 * c * (blended + factor * (e_alone - e));
+        sums.energy_per_sin2 += p.cap_base_weight * blended;
+        e = blended;
+      } else {
+        e = (1.0 - rigid) * e + rigid * e_alone;
       }
     }
     own[i] *= p.history_share;
@@ -162,6 +181,7 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
     sums.force += point_force[i];
     sums.stiffness += k * p.weight;
     sums.energy += e * p.weight;
+    if (law_b != nullptr) sums.run_energy[p.run] += e * p.weight;
   }
   for (int r = 0; r < q.run_count; ++r) {
     const AxisRun& run = q.runs[r];
@@ -197,6 +217,54 @@ NormalSums point_law_force(const PointLaw& law, const AxisQuadrature& q,
     point_force[i] = weight_sum > 0.0 ? sums.force * point_force[i] / weight_sum : 0.0;
   }
   return sums;
+}
+
+/// The forces that make the cap blend a potential (axis_quadrature.hpp, CapEndRate): the
+/// stored energy U depends on each end's c, on sin^2 theta = 1 - (u_a . u_b)^2 and on each
+/// run's share 1 - c^2 rho, so the segments carry -dU/dq times the rate coefficients of each
+/// such q, with d(sin^2 theta)/dt = -2 (u_a . u_b) (w_a - w_b) . (u_a x u_b) and, rho = d_E / D,
+/// d(share)/dt = -2 c rho dc/dt - c^2 (dd_E/dt - rho dD/dt) / D. Their power goes into the
+/// elastic power (the work the contact absorbs), so U changes only by the work done on it.
+void add_cap_blend_forces(const AxisQuadrature& q, const NormalSums& sums, const Vec3& v_a,
+                          const Vec3& w_a, const PartnerMotion& partner, ContactResult& out) {
+  const Vec3& v_b = partner.velocity;
+  const Vec3& w_b = partner.angular_velocity;
+  double absorbed = 0.0;  // W
+  // -g grad q on the pair; `own_a`: the rate's first segment is a.
+  auto push = [&](const GeometryRate& r, double g, bool own_a) {
+    if (g == 0.0) return;
+    absorbed += g * (r.v_own.dot(own_a ? v_a : v_b) + r.w_own.dot(own_a ? w_a : w_b) +
+                     r.v_other.dot(own_a ? v_b : v_a) + r.w_other.dot(own_a ? w_b : w_a));
+    (own_a ? out.force_a : out.force_b) -= g * r.v_own;
+    (own_a ? out.torque_a : out.torque_b) -= g * r.w_own;
+    (own_a ? out.force_b : out.force_a) -= g * r.v_other;
+    (own_a ? out.torque_b : out.torque_a) -= g * r.w_other;
+  };
+  for (int k = 0; k < 4; ++k) {
+    const CapEndRate& r = q.cap_ends[k];
+    if (r.present) push(r.cos_rate, sums.energy_per_cap_cos[k], r.owner_side == 0);
+  }
+  for (int i = 0; i < q.run_count; ++i) {
+    const AxisRun& run = q.runs[i];
+    if (run.share_end < 0 || run.share <= 0.0) continue;
+    const CapEndRate& end = q.cap_ends[run.share_end];
+    if (!end.present) continue;
+    const double dU_dshare = sums.run_energy[i] / run.share;  // J: U_run is proportional to it
+    const bool own_a = end.owner_side == 0;
+    const double c = end.c, rho = run.share_rho;
+    push(end.cos_rate, dU_dshare * (-2.0 * c * rho), own_a);
+    if (!run.rho_capped && run.share_deepest > 0.0) {
+      push(end.deep_rate, dU_dshare * (-c * c / run.share_deepest), own_a);
+      push(run.deepest_rate, dU_dshare * (c * c * rho / run.share_deepest), own_a);
+    }
+  }
+  if (sums.energy_per_sin2 != 0.0) {
+    const Vec3 t_a = 2.0 * q.axis_cos * sums.energy_per_sin2 * q.axis_cross;  // N m
+    out.torque_a += t_a;
+    out.torque_b -= t_a;
+    absorbed += sums.energy_per_sin2 * (-2.0 * q.axis_cos * (w_a - w_b).dot(q.axis_cross));
+  }
+  out.elastic_power += absorbed;
 }
 
 }  // namespace
@@ -323,6 +391,7 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
   out.elastic_power = -(v_a - partner.velocity).dot(force) - w_a.dot(moment_a) +
                       partner.angular_velocity.dot(moment_b);
   out.elastic_energy = sums.energy;
+  if ((q.any_cap_point || q.any_share) && laws.b != nullptr) add_cap_blend_forces(q, sums, v_a, w_a, partner, out);
   if (centroid_weight <= 0.0 || normal.norm() <= 1e-300) return;
   centroid_a /= centroid_weight;
   centroid_b /= centroid_weight;

@@ -17,6 +17,7 @@ namespace {
 using axis_pieces::clip_quadratic;
 using axis_pieces::for_each_gauss_point;
 using axis_pieces::mark_outside_nodes;
+using axis_pieces::quadratic_argmin;
 using axis_pieces::quadratic_min;
 
 /// A free stem end of one segment of a pair, seen from the partner segment.
@@ -27,7 +28,44 @@ struct PairEnd {
   double deep = 0.0;    // m, overlap of its cap with the partner capsule (reach - distance)
   double c = 0.0;       // -outward . N: 1 end-on into the partner, 0 lying along it
   Vec3 normal = Vec3::Zero();   // unit N, from the closest point of the partner's axis to the end
+  CapEndRate rate;      // dc/dt under the two segments' motions (axis_quadrature.hpp)
 };
+
+/// The rates of an end E = C_x + r_E of owner X (outward u) at distance |g| along N from the
+/// foot F on axis Y (F = Y.start + t u_y; `on_axis`: the foot inside Y, else at Y's end),
+/// g = E - F, N = g / |g|:
+///   c = -u . N:   dc/dt = -N . du/dt - a . dg/dt,  a = (u - (u . N) N) / |g|
+///                 (dN/dt = (I - N N^T) dg/dt / |g|),
+///   overlap R_x + R_y - |g|:   d/dt = -N . dg/dt,
+/// with du/dt = w x u, dE/dt = v + w x r_E. For any b, b . dg/dt at a foot inside Y, which
+/// slides along it (g = P (E - Y.start), P = I - u_y u_y^T, r = E - Y.start):
+///   b . dg/dt = b' . dE/dt - b' . dY.start/dt - (b . u_y)(r . du_y/dt) - t b . du_y/dt,  b' = P b,
+/// du_y/dt = w' x u_y; at Y's end F moves with Y: b . dg/dt = b . (dE/dt - v' - w' x (F - C_y)).
+CapEndRate cap_end_rate(const SegmentAxis& X, const SegmentAxis& Y, const Vec3& end, const Vec3& outward,
+                        const Vec3& normal, double dist, double t, bool on_axis) {
+  const Vec3 centre_x = X.start + 0.5 * X.length * X.direction;
+  const Vec3 centre_y = Y.start + 0.5 * Y.length * Y.direction;
+  auto gap_rate = [&](const Vec3& b) {
+    GeometryRate g;
+    const Vec3 bp = on_axis ? Vec3(b - b.dot(Y.direction) * Y.direction) : b;
+    g.v_own = bp;
+    g.w_own = (end - centre_x).cross(bp);
+    g.v_other = -bp;
+    if (on_axis) {
+      g.w_other = -(Y.start - centre_y).cross(bp) - b.dot(Y.direction) * Y.direction.cross(end - Y.start) -
+                  t * Y.direction.cross(b);
+    } else {
+      g.w_other = -(Y.start + t * Y.direction - centre_y).cross(b);
+    }
+    return g;
+  };
+  CapEndRate rate;
+  const Vec3 a = (outward - outward.dot(normal) * normal) / dist;
+  const GeometryRate ga = gap_rate(a), gn = gap_rate(normal);
+  rate.cos_rate = {-ga.v_own, -outward.cross(normal) - ga.w_own, -ga.v_other, -ga.w_other};
+  rate.deep_rate = {-gn.v_own, -gn.w_own, -gn.v_other, -gn.w_other};
+  return rate;
+}
 
 /// The free ends of segment x against segment y's capsule (index 0: s = 0, 1: s = l).
 std::array<PairEnd, 2> pair_ends(const Model& model, const SegmentAxis& X, const SegmentAxis& Y,
@@ -39,7 +77,8 @@ std::array<PairEnd, 2> pair_ends(const Model& model, const SegmentAxis& X, const
     PairEnd& end = ends[e];
     end.point = e == 0 ? X.start : Vec3(X.start + X.length * X.direction);
     end.outward = e == 0 ? Vec3(-X.direction) : X.direction;
-    const double t = std::clamp((end.point - Y.start).dot(Y.direction), 0.0, Y.length);
+    const double t_raw = (end.point - Y.start).dot(Y.direction);
+    const double t = std::clamp(t_raw, 0.0, Y.length);
     const Vec3 gap = end.point - (Y.start + t * Y.direction);
     const double dist = gap.norm();
     if (dist >= reach || dist <= 1e-300) continue;
@@ -47,6 +86,12 @@ std::array<PairEnd, 2> pair_ends(const Model& model, const SegmentAxis& X, const
     end.deep = reach - dist;
     end.normal = gap / dist;
     end.c = std::max(0.0, -end.outward.dot(end.normal));
+    if (end.c > 0.0) {
+      end.rate = cap_end_rate(X, Y, end.point, end.outward, end.normal, dist, t,
+                              t_raw > 0.0 && t_raw < Y.length);
+      end.rate.present = true;
+      end.rate.c = end.c;
+    }
   }
   return ends;
 }
@@ -113,6 +158,8 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
     pieces[2] = {past_lo, past_hi, c1[0], c1[1], c1[2], cap_counts(1)};
   }
   double lo = std::numeric_limits<double>::infinity(), hi = -lo, deepest_sq = std::numeric_limits<double>::infinity();
+  int deepest_piece = -1;
+  double deepest_s = 0.0;  // m, where on x the run is deepest
   std::array<std::pair<double, double>, 3> spans{};  // the pieces within reach, [a, b]
   int span_count = 0;
   for (int i = 0; i < 3; ++i) {
@@ -125,7 +172,12 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
     spans[span_count++] = {a, b};
     lo = std::min(lo, a);
     hi = std::max(hi, b);
-    deepest_sq = std::min(deepest_sq, quadratic_min(pc.A, pc.B, pc.C, a, b) + reach * reach);
+    const double piece_min = quadratic_min(pc.A, pc.B, pc.C, a, b) + reach * reach;
+    if (piece_min < deepest_sq) {
+      deepest_sq = piece_min;
+      deepest_piece = i;
+      deepest_s = quadratic_argmin(pc.A, pc.B, pc.C, a, b);
+    }
   }
   if (!(hi > lo)) return;
   const double run_deepest = reach - std::sqrt(std::max(0.0, deepest_sq));  // m
@@ -133,10 +185,17 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
 
   // x's own free end pushed into y: this run's share of the contact (see the header).
   double share = 1.0;
-  for (const PairEnd& e : ends_x) {
+  int share_end = -1;
+  double share_rho = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    const PairEnd& e = ends_x[k];
     if (!e.present || run_deepest <= 0.0) continue;
     const double rho = std::clamp(e.deep / run_deepest, 0.0, 1.0);
-    share = std::min(share, 1.0 - e.c * e.c * rho);
+    if (1.0 - e.c * e.c * rho < share) {
+      share = 1.0 - e.c * e.c * rho;
+      share_end = k;
+      share_rho = rho;
+    }
   }
   if (share <= 0.0) return;
 
@@ -158,6 +217,29 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
   run.lo = lo;
   run.hi = hi;
   run.share = share;
+  if (share_end >= 0) {
+    // The share's geometry (axis_quadrature.hpp): the deepest overlap reach - |p - f| at the
+    // run's closest approach p = x(s_d), f its closest point on y, moves at
+    // -n . (v_x(p) - v_y(f)), n = (p - f) / |p - f| (the closest points held: the distance is
+    // minimal there).
+    run.share_end = side == 0 ? share_end : 2 + share_end;
+    q.any_share = true;
+    run.share_rho = share_rho;
+    run.rho_capped = ends_x[share_end].deep >= run_deepest;
+    run.share_deepest = run_deepest;
+    const Vec3 p = X.start + deepest_s * X.direction;
+    const Vec3 f = deepest_piece == 0   ? Y.start
+                   : deepest_piece == 2 ? Vec3(Y.start + Y.length * Y.direction)
+                                        : Vec3(Y.start + std::clamp(t0 + deepest_s * wu, 0.0, Y.length) * Y.direction);
+    const Vec3 gap = p - f;
+    const double dist = gap.norm();
+    if (dist > 1e-300) {
+      const Vec3 n = gap / dist;
+      const Vec3 centre_x = X.start + 0.5 * X.length * X.direction;
+      const Vec3 centre_y = Y.start + 0.5 * Y.length * Y.direction;
+      run.deepest_rate = {-n, -(p - centre_x).cross(n), n, (f - centre_y).cross(n)};
+    }
+  }
   const auto run_index = static_cast<std::uint8_t>(q.run_count++);
   // Quadrature piece by piece (a cap point and an on-segment point differ in weight and law:
   // no quadrature piece straddles the boundary, so the integral stays continuous as it moves).
@@ -179,6 +261,7 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
     if (overlap <= 0.0 || dist <= 1e-300) return;
     double t_history = parallel ? t0 + s * wu : t_star + mirror * (s - s_star);
     double factor = 1.0, rigid = 0.0;  // weight factor, the partner's rigid share
+    std::uint8_t cap_end = AxisPoint::kNoEnd;
     if (cap >= 0) {
       // (sin^2 theta + c^2) / 2 with theta the angle between the axes (header): a cap lying
       // across x at half weight like any crossing, end-on at full weight, an end lying along x
@@ -187,6 +270,9 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
       factor = A2 + c * c;
       rigid = c * c;
       t_history = t;
+      // The end's index in q.cap_ends: a's ends 0, 1, b's 2, 3 (x = a on side 0).
+      cap_end = static_cast<std::uint8_t>(side == 0 ? 2 + cap : cap);
+      q.any_cap_point = true;
     }
     AxisPoint& pt = q.points[q.count++];
     pt.weight = 0.5 * weight * share * factor;  // every point is integrated along both axes
@@ -195,6 +281,8 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
     pt.run = run_index;
     pt.rigid_partner = rigid;
     pt.history_share = std::min(1.0, factor);
+    pt.cap_end = cap_end;
+    pt.cap_base_weight = 0.5 * weight * share;
     pt.end_stiffness = 0.0;
     if (side == 0) {
       pt.normal = gap * (1.0 / dist);
@@ -286,6 +374,14 @@ void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& ax
     ends_a = pair_ends(model, A, B, a, reach);
     ends_b = pair_ends(model, B, A, b, reach);
   }
+  for (int e = 0; e < 2; ++e) {
+    q.cap_ends[e] = ends_a[e].rate;
+    q.cap_ends[e].owner_side = 0;
+    q.cap_ends[2 + e] = ends_b[e].rate;
+    q.cap_ends[2 + e].owner_side = 1;
+  }
+  q.axis_cos = A.direction.dot(B.direction);
+  q.axis_cross = A.direction.cross(B.direction);
   stem_pair_run(model, axes, a, b, 0, ends_a, ends_b, q);
   stem_pair_run(model, axes, b, a, 1, ends_b, ends_a, q);
   for (const PairEnd& ea : ends_a) {

@@ -12,7 +12,8 @@ if(TARGET stemsim_app AND TARGET stemsim)
     crossing_history_test.cpp
     fracture_energy_test.cpp
     sampled_law_test.cpp
-    stem_end_test.cpp)
+    stem_end_test.cpp
+    cap_blend_energy_test.cpp)
   target_link_libraries(plastic_sim_tests PRIVATE stemsim_app stemsim_test_support
     GTest::gtest_main)
   if(STEMSIM_SANITIZE)
