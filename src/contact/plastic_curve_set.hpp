@@ -88,6 +88,13 @@ class PlasticCurveSet {
     return b;
   }
   State evaluate(double d, const Branch& branch) const;
+  /// The elastic stiffness of the state at d under `branch` (N/m^2): the slope of the branch
+  /// the location would unload along from here. On an unloading or reloading branch and below
+  /// the elastic limit it is the tangent; on the virgin curve past the elastic limit (d at or
+  /// above d_max) it is the unloading slope at the top of the branch from d,
+  /// n_u f_v(d) / (d - d_p(d)), not the yielding tangent (which may be hundreds of times
+  /// softer). The contact's friction spring takes its stiffness from it (physics.md §3).
+  double elastic_slope(double d, const Branch& branch) const;
   /// zero_force_limit(branch.d_max).
   double zero_force_limit(const Branch& branch) const {
     return branch.unloading() ? branch.d_p : virgin_.zero_force_end();

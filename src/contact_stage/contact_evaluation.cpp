@@ -17,6 +17,9 @@ struct NormalSums {
   double force = 0.0;      // N, sum of the point forces
   double stiffness = 0.0;  // N/m
   double energy = 0.0;     // J
+  // N/m, the stiffness the contact would unload with (PlasticCurveSet::elastic_slope; only
+  // computed for a spring friction, which takes its k_t from it).
+  double elastic_stiffness = 0.0;
   // Stem-pair cap blend: dU/dc of each free end in reach (q.cap_ends) and dU/d(sin^2 theta),
   // J, for the forces of the blend's geometry (CapEndRate).
   std::array<double, 4> energy_per_cap_cos{};
@@ -103,7 +106,7 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
                            const PlasticLaw* law_b, const ContactLaws& laws,
                            const AxisQuadrature& q,
                            std::array<double, AxisQuadrature::kMaxPoints>& point_force,
-                           std::vector<HistoryCandidate>& history) {
+                           std::vector<HistoryCandidate>& history, bool want_elastic) {
   NormalSums sums;
   PointBranch side_a, side_b;
   std::array<double, AxisQuadrature::kMaxPoints> own;  // m, the run's own stem's deformation
@@ -115,17 +118,20 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
       sums.force += point_force[i];
       sums.stiffness += p.end_stiffness;
       sums.energy += 0.5 * p.end_stiffness * p.overlap * p.overlap;
+      sums.elastic_stiffness += p.end_stiffness;
       own[i] = 0.0;
       continue;
     }
     side_a.at(state, law_a, p.hist_a);
     double f = 0.0, k = 0.0, e = 0.0;  // N/m, N/m^2, J/m
+    double k_elastic = 0.0;            // N/m^2 (want_elastic)
     if (law_b == nullptr) {
       // Plate / mesh: the stem takes the whole deformation.
       const PlasticCurveSet::State s = side_a.curves->evaluate(p.overlap, side_a.branch);
       f = s.force;
       k = s.slope;
       e = s.energy;
+      if (want_elastic) k_elastic = side_a.curves->elastic_slope(p.overlap, side_a.branch);
       own[i] = p.overlap;
     } else {
       const bool along_b = q.runs[p.run].side == 1;
@@ -151,6 +157,11 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
         k = (ka > 0.0 && kb > 0.0) ? ka * kb / (ka + kb) : 0.0;
         e = split.state1.energy + split.state2.energy;
         own[i] = along_b ? split.d2 : split.d1;
+        if (want_elastic) {
+          const double ea = side_a.curves->elastic_slope(split.d1, side_a.branch);
+          const double eb = side_b.curves->elastic_slope(split.d2, side_b.branch);
+          k_elastic = (ea > 0.0 && eb > 0.0) ? ea * eb / (ea + eb) : 0.0;
+        }
       }
       double e_alone = e;  // J/m, the run's own stem taking the whole overlap
       if (rigid > 0.0) {
@@ -160,6 +171,8 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
         e_alone = alone.energy;
         f = (1.0 - rigid) * f + rigid * alone.force;
         k = (1.0 - rigid) * k + rigid * alone.slope;
+        if (want_elastic)
+          k_elastic = (1.0 - rigid) * k_elastic + rigid * side.curves->elastic_slope(p.overlap, side.branch);
         own[i] = (1.0 - rigid) * own[i] + rigid * p.overlap;
       }
       if (p.cap_end != AxisPoint::kNoEnd) {
@@ -181,6 +194,7 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
     sums.force += point_force[i];
     sums.stiffness += k * p.weight;
     sums.energy += e * p.weight;
+    sums.elastic_stiffness += k_elastic * p.weight;
     if (law_b != nullptr) sums.run_energy[p.run] += e * p.weight;
   }
   for (int r = 0; r < q.run_count; ++r) {
@@ -213,6 +227,7 @@ NormalSums point_law_force(const PointLaw& law, const AxisQuadrature& q,
   sums.force = law.elastic_force(deepest);
   sums.stiffness = law.slope(deepest);
   sums.energy = law.stored_energy(deepest);
+  sums.elastic_stiffness = sums.stiffness;  // the point laws are elastic
   for (int i = 0; i < q.count; ++i) {
     point_force[i] = weight_sum > 0.0 ? sums.force * point_force[i] / weight_sum : 0.0;
   }
@@ -331,7 +346,9 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
       law_b = std::get_if<PlasticLaw>(laws.b->law.get());
       if (law_b == nullptr) law_b = &law_a;  // partner declared a point law: share a's curve
     }
-    sums = line_law_forces(model, state, law_a, law_b, laws, q, point_force, history);
+    const bool want_elastic = laws.a->mu > 0.0 && spring != nullptr &&
+                              laws.a->friction_model == FrictionSpec::Model::Spring;
+    sums = line_law_forces(model, state, law_a, law_b, laws, q, point_force, history, want_elastic);
   } else {
     sums = std::visit(
         [&](const auto& law) -> NormalSums {
@@ -439,9 +456,10 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
     const Vec3 v_t = tangential_velocity(v_rel, normal);
     Vec3 force = Vec3::Zero();
     if (pair.friction_model == FrictionSpec::Model::Spring && spring != nullptr) {
-      // Cundall–Strack: k_t = ratio * k_n on the contact's tangent normal stiffness, damped
-      // like the normal direction.
-      const double k_t = pair.stiffness_ratio * std::max(sums.stiffness, 0.0);
+      // Cundall–Strack: k_t = ratio * k_n on the contact's elastic normal stiffness (the
+      // slope it would unload with: a yielding contact's tangent is up to 450 times softer and
+      // would let the spring give way over millimetres), damped like the normal direction.
+      const double k_t = pair.stiffness_ratio * std::max(sums.elastic_stiffness, 0.0);
       out.stiffness = std::max(out.stiffness, k_t);
       const double c_t = 2.0 * zeta * std::sqrt(k_t * m_eff);
       *spring = carried;

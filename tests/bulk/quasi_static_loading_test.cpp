@@ -6,7 +6,7 @@
 // each bin is above the one before (single records may dip when a straw slips: that is the
 // bed, not the law). The record is quasi-static where the bed carries load, the summary's
 // Faborode fit describes it, and the energy balance closes within 2 % (32 history nodes per
-// 17.5 mm segment: at 8 the nodes book 14 % more plastic work than the forces did on the short
+// 17.5 mm segment: at 8 the nodes book 11 % more plastic work than the forces did on the short
 // crossing chords; README "Phases, bulk compression").
 #include <gtest/gtest.h>
 
@@ -102,11 +102,10 @@ TEST(QuasiStaticLoading, BulkPressureRisesWithDensityFromFirstContactToTheDenses
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_GT(s.at("faborode").at("r2").get<double>(), 0.95);
   // Conservation of energy (physics.md §5): work in = stored + dissipated, within 2 %. Measured
-  // 0.0135 with the friction springs' energy counted as stored (before 2026-12-18 it was left
-  // out and the balance read 0.0079: the missing spring energy hid part of the error). Of the
-  // 1.35 %, 0.85 % is the history nodes booking more plastic work than the contact forces did
-  // (it halves at 48 nodes), the rest is spread over the contacts (README "A quasi-static
-  // loading").
+  // 0.0127 (with the friction springs' energy counted as stored, the cap blend a potential and
+  // the springs on the elastic stiffness). Of the 1.27 %, 0.74 % is the history nodes booking
+  // more plastic work than the contact forces did (0.0057 J of 0.77 J; 0.0022 J at 48 nodes,
+  // balance 0.0082), the rest is spread over the contacts (README "A quasi-static loading").
   EXPECT_LT(s.at("energy").at("balance_error").get<double>(), 0.02);
   // The plastic work from the curves at the nodes and from the contact forces (work absorbed
   // less energy stored) agree within the node discretisation: 2 % at 32 nodes per segment.

@@ -16,6 +16,7 @@ add_executable(contact_sim_tests
   energy_balance_test.cpp
   mimic_joint_test.cpp
   static_friction_test.cpp
+  friction_spring_stiffness_test.cpp
   stem_end_on_plate_test.cpp
   curved_part_test.cpp)
 target_link_libraries(contact_sim_tests PRIVATE stemsim_app stemsim_test_support GTest::gtest_main)
