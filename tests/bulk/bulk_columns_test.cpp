@@ -38,7 +38,7 @@ TEST(BulkColumns, DensityIsMassOverEnclosedVolumeAndPressureIsForceOverArea) {
   const double mass = b.count * 1500.0 * std::numbers::pi * (R * R - Ri * Ri) * b.length;
   const double area = 0.0484, h0 = 0.035;
 
-  const SensorsCsv csv = read_sensors_csv(dir / "out" / "sensors.csv");
+  const CsvTable csv = read_csv_table(dir / "out" / "sensors.csv");
   const std::size_t position = csv.column("plate.position"), fz = csv.column("plate.fz"),
                     density = csv.column("bulk.density"), pressure = csv.column("bulk.pressure"),
                     travel = csv.column("bulk.travel");

@@ -43,22 +43,22 @@ inline std::vector<std::string> csv_cells(const std::string& line) {
   return out;
 }
 
-/// A run's sensors.csv as text: its header and the cells of every record.
-struct SensorsCsv {
+/// A run's CSV output (sensors.csv, stems.csv) as text: its header and the cells of every record.
+struct CsvTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
   /// The index of column `name`; throws if the header has none (the test then fails naming it).
   std::size_t column(const std::string& name) const {
     const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw std::runtime_error("sensors.csv has no column " + name);
+    if (it == header.end()) throw std::runtime_error("the CSV file has no column " + name);
     return static_cast<std::size_t>(it - header.begin());
   }
 };
 
-inline SensorsCsv read_sensors_csv(const std::filesystem::path& file) {
+inline CsvTable read_csv_table(const std::filesystem::path& file) {
   std::ifstream csv(file);
   if (!csv) throw std::runtime_error("cannot read " + file.string());
-  SensorsCsv t;
+  CsvTable t;
   std::string line;
   if (std::getline(csv, line)) t.header = csv_cells(line);
   while (std::getline(csv, line)) t.rows.push_back(csv_cells(line));

@@ -60,7 +60,7 @@ TEST(QuasiStaticLoading, BulkPressureRisesWithDensityFromFirstContactToTheDenses
   const CliResult r = run_stemsim_args({"run", file.string(), "--out", (dir / "out").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output << r.err;
 
-  const SensorsCsv csv = read_sensors_csv(dir / "out" / "sensors.csv");
+  const CsvTable csv = read_csv_table(dir / "out" / "sensors.csv");
   const std::size_t density = csv.column("bulk.density"), pressure = csv.column("bulk.pressure"),
                     ratio = csv.column("kinetic_to_elastic");
   std::vector<LoadingRecord> rows;

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -20,11 +19,6 @@
 
 namespace stemsim::test {
 namespace {
-
-int column(const std::vector<std::string>& header, const std::string& name) {
-  const auto it = std::find(header.begin(), header.end(), name);
-  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-}
 
 TEST(ThinStrawBed, PressedPastAHundredTimesItsFirstContactForceNothingCrossesTheSteel) {
 #ifdef BULK_TESTS_SANITIZED
@@ -49,32 +43,25 @@ TEST(ThinStrawBed, PressedPastAHundredTimesItsFirstContactForceNothingCrossesThe
   ASSERT_EQ(r.exit_code, 0) << r.output << r.err;  // exit 3 would name a stem through a part
 
   // Plate force: the first record that touches, and the largest.
-  std::ifstream csv(dir / "out" / "sensors.csv");
-  std::string line;
-  ASSERT_TRUE(std::getline(csv, line));
-  const int fz = column(csv_cells(line), "plate.fz");
-  ASSERT_GE(fz, 0);
+  const CsvTable sensors = read_csv_table(dir / "out" / "sensors.csv");
+  const std::size_t fz = sensors.column("plate.fz");
   double first = 0.0, largest = 0.0;
-  while (std::getline(csv, line)) {
-    const double f = std::stod(csv_cells(line).at(fz));
+  for (const auto& row : sensors.rows) {
+    const double f = std::stod(row.at(fz));
     if (first == 0.0 && f > 0.0) first = f;
     largest = std::max(largest, f);
   }
   ASSERT_GT(first, 0.0);
 
   // The deepest contact deformation any history node recorded, per stem radius.
-  std::ifstream stems(dir / "out" / "stems.csv");
-  ASSERT_TRUE(std::getline(stems, line));
-  const int d_max = column(csv_cells(line), "d_max");
-  ASSERT_GE(d_max, 0);
-  const std::vector<std::string> header = csv_cells(line);
+  const CsvTable stems = read_csv_table(dir / "out" / "stems.csv");
+  const std::size_t d_max = stems.column("d_max");
   double deepest = 0.0, farthest = 0.0, lowest = 1.0;  // m
-  while (std::getline(stems, line)) {
-    const std::vector<std::string> c = csv_cells(line);
+  for (const auto& c : stems.rows) {
     deepest = std::max(deepest, std::stod(c.at(d_max)));
     for (const char* key : {"x0", "y0", "x1", "y1"})
-      farthest = std::max(farthest, std::abs(std::stod(c.at(column(header, key)))));
-    for (const char* key : {"z0", "z1"}) lowest = std::min(lowest, std::stod(c.at(column(header, key))));
+      farthest = std::max(farthest, std::abs(std::stod(c.at(stems.column(key)))));
+    for (const char* key : {"z0", "z1"}) lowest = std::min(lowest, std::stod(c.at(stems.column(key))));
   }
   const double R = 0.5 * b.diameter, flat = R - b.wall;  // m: the walls touch at R - t
 
