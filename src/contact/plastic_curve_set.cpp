@@ -151,20 +151,6 @@ PlasticCurveSet::State PlasticCurveSet::evaluate(double d, const Branch& b) cons
           b.f_max * b.gap / (n_u_ + 1.0) * ratio_n1 * ratio * ratio};
 }
 
-double PlasticCurveSet::elastic_slope(double d, const Branch& b) const {
-  if (d <= 0.0) return 0.0;
-  if (d < b.d_max) {
-    if (!b.unloading()) return virgin_.slope(d);  // never past the elastic limit
-    if (d <= b.d_p) return 0.0;
-    const double ratio = (d - b.d_p) / b.gap;
-    return b.f_max * n_u_ * power_minus_one(ratio) / b.gap;  // d f_u / dd
-  }
-  // On the virgin curve: the branch from d starts with slope n_u f_v(d) / (d - d_p(d)).
-  const double gap = d - residual(d);
-  if (elastic(d, gap)) return virgin_.slope(d);
-  return n_u_ * virgin_.force(d) / gap;
-}
-
 double PlasticCurveSet::branch_root_slope(const Branch& b) const {
   const double root = n_u_ == 1.0 ? b.f_max : n_u_ == 2.0 ? std::sqrt(b.f_max) : std::pow(b.f_max, 1.0 / n_u_);
   return root / b.gap;

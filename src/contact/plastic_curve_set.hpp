@@ -94,7 +94,13 @@ class PlasticCurveSet {
   /// above d_max) it is the unloading slope at the top of the branch from d,
   /// n_u f_v(d) / (d - d_p(d)), not the yielding tangent (which may be hundreds of times
   /// softer). The contact's friction spring takes its stiffness from it (physics.md §3).
-  double elastic_slope(double d, const Branch& branch) const;
+  /// `force` and `slope`: the state evaluate(d, branch) gave (only a point on the virgin
+  /// curve past the elastic limit differs from its tangent).
+  double elastic_slope(double d, const Branch& branch, double force, double slope) const {
+    if (d < branch.d_max || d <= elastic_limit_) return slope;
+    const double gap = d - residual(d);
+    return gap <= kTinyGap ? slope : n_u_ * force / gap;
+  }
   /// zero_force_limit(branch.d_max).
   double zero_force_limit(const Branch& branch) const {
     return branch.unloading() ? branch.d_p : virgin_.zero_force_end();

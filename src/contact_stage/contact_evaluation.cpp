@@ -131,7 +131,7 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
       f = s.force;
       k = s.slope;
       e = s.energy;
-      if (want_elastic) k_elastic = side_a.curves->elastic_slope(p.overlap, side_a.branch);
+      if (want_elastic) k_elastic = side_a.curves->elastic_slope(p.overlap, side_a.branch, f, k);
       own[i] = p.overlap;
     } else {
       const bool along_b = q.runs[p.run].side == 1;
@@ -158,8 +158,8 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
         e = split.state1.energy + split.state2.energy;
         own[i] = along_b ? split.d2 : split.d1;
         if (want_elastic) {
-          const double ea = side_a.curves->elastic_slope(split.d1, side_a.branch);
-          const double eb = side_b.curves->elastic_slope(split.d2, side_b.branch);
+          const double ea = side_a.curves->elastic_slope(split.d1, side_a.branch, f, ka);
+          const double eb = side_b.curves->elastic_slope(split.d2, side_b.branch, f, kb);
           k_elastic = (ea > 0.0 && eb > 0.0) ? ea * eb / (ea + eb) : 0.0;
         }
       }
@@ -172,13 +172,15 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
         f = (1.0 - rigid) * f + rigid * alone.force;
         k = (1.0 - rigid) * k + rigid * alone.slope;
         if (want_elastic)
-          k_elastic = (1.0 - rigid) * k_elastic + rigid * side.curves->elastic_slope(p.overlap, side.branch);
+          k_elastic = (1.0 - rigid) * k_elastic +
+                      rigid * side.curves->elastic_slope(p.overlap, side.branch, alone.force, alone.slope);
         own[i] = (1.0 - rigid) * own[i] + rigid * p.overlap;
       }
       if (p.cap_end != AxisPoint::kNoEnd) {
         // The point's energy w0 (sin^2 theta + c^2) ((1 - c^2) e_series + c^2 e_alone): its
         // derivatives in c and sin^2 theta (axis_quadrature.hpp, CapEndRate).
-        const double c = q.cap_ends[p.cap_end].c;
+        const CapEndRate& end = q.cap_ends[p.cap_end];
+        const double c = end.present ? end.c : 0.0;
         const double blended = (1.0 - rigid) * e + rigid * e_alone;
         const double factor = p.weight > 0.0 && p.cap_base_weight > 0.0 ? p.weight / p.cap_base_weight : 0.0;
         sums.energy_per_cap_cos[p.cap_end] +=

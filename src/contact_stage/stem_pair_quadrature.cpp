@@ -28,7 +28,6 @@ struct PairEnd {
   double deep = 0.0;    // m, overlap of its cap with the partner capsule (reach - distance)
   double c = 0.0;       // -outward . N: 1 end-on into the partner, 0 lying along it
   Vec3 normal = Vec3::Zero();   // unit N, from the closest point of the partner's axis to the end
-  CapEndRate rate;      // dc/dt under the two segments' motions (axis_quadrature.hpp)
 };
 
 /// The rates of an end E = C_x + r_E of owner X (outward u) at distance |g| along N from the
@@ -67,12 +66,14 @@ CapEndRate cap_end_rate(const SegmentAxis& X, const SegmentAxis& Y, const Vec3& 
   return rate;
 }
 
-/// The free ends of segment x against segment y's capsule (index 0: s = 0, 1: s = l).
+/// The free ends of segment x against segment y's capsule (index 0: s = 0, 1: s = l), and the
+/// rates of those with c > 0 into rates[0], rates[1] (the others: present = false).
 std::array<PairEnd, 2> pair_ends(const Model& model, const SegmentAxis& X, const SegmentAxis& Y,
-                                 int x, double reach) {
+                                 int x, double reach, CapEndRate* rates) {
   std::array<PairEnd, 2> ends;
   const std::uint8_t free_bits = model.segments.free_ends[x];
   for (int e = 0; e < 2; ++e) {
+    rates[e].present = false;
     if (!(free_bits & (1u << e))) continue;
     PairEnd& end = ends[e];
     end.point = e == 0 ? X.start : Vec3(X.start + X.length * X.direction);
@@ -87,10 +88,12 @@ std::array<PairEnd, 2> pair_ends(const Model& model, const SegmentAxis& X, const
     end.normal = gap / dist;
     end.c = std::max(0.0, -end.outward.dot(end.normal));
     if (end.c > 0.0) {
-      end.rate = cap_end_rate(X, Y, end.point, end.outward, end.normal, dist, t,
+      const std::uint8_t side = rates[e].owner_side;
+      rates[e] = cap_end_rate(X, Y, end.point, end.outward, end.normal, dist, t,
                               t_raw > 0.0 && t_raw < Y.length);
-      end.rate.present = true;
-      end.rate.c = end.c;
+      rates[e].present = true;
+      rates[e].owner_side = side;
+      rates[e].c = end.c;
     }
   }
   return ends;
@@ -370,15 +373,13 @@ void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& ax
   }
   const bool any_free = (model.segments.free_ends[a] | model.segments.free_ends[b]) != 0;
   std::array<PairEnd, 2> ends_a{}, ends_b{};
-  if (any_free) {
-    ends_a = pair_ends(model, A, B, a, reach);
-    ends_b = pair_ends(model, B, A, b, reach);
+  for (int e = 0; e < 4; ++e) {
+    q.cap_ends[e].present = false;
+    q.cap_ends[e].owner_side = e < 2 ? 0 : 1;
   }
-  for (int e = 0; e < 2; ++e) {
-    q.cap_ends[e] = ends_a[e].rate;
-    q.cap_ends[e].owner_side = 0;
-    q.cap_ends[2 + e] = ends_b[e].rate;
-    q.cap_ends[2 + e].owner_side = 1;
+  if (any_free) {
+    ends_a = pair_ends(model, A, B, a, reach, &q.cap_ends[0]);
+    ends_b = pair_ends(model, B, A, b, reach, &q.cap_ends[2]);
   }
   q.axis_cos = A.direction.dot(B.direction);
   q.axis_cross = A.direction.cross(B.direction);
