@@ -54,33 +54,11 @@ class FrictionSpringStiffness : public ::testing::Test {
         "{{model: plastic, loading: {{table: {{deformation: [0, 1.0e-3], force_per_length: [0, {}]}}}}, "
         "plasticity: {{elastic_limit: {}, lambda_p: {}, unload_exponent: {}}}, damping: {{ratio: 0}}}}",
         kKe * 1e-3, kYield, kLambda, kNu);
-    write_text(dir / "scenario.yaml", fmt::format(R"(name: friction-spring
-machine: flat-plate.urdf
-motion:
-  - joint: plate_mount
-    profile: {{type: hold}}
-materials:
-  wheat:
-    wall_density: 1500
-    youngs_modulus: 5.0e9
-    contact: {{steel: {law}}}
-    friction: {{steel: 0.8}}
-stems:
-  - material: wheat
-    length: {length}
-    outer_diameter: {diameter}
-    wall_thickness: 0.0005
-    segments: 1
-    placement: {{type: line, start: [{x0}, 0, {z0:.17g}], direction: [1, 0, 0]}}
-simulation:
-  duration: 1
-  time_step: 1.0e-5
-  mass_scaling: 1.0e6
-  gravity: [0, 0, 0]
-output:
-  vtk: false
-)", fmt::arg("law", law), fmt::arg("length", kStemLength), fmt::arg("diameter", kStemDiameter),
-                                                  fmt::arg("x0", -0.5 * kStemLength), fmt::arg("z0", kR - d0)));
+    write_text(dir / "scenario.yaml",
+               one_segment_plate_scenario("friction-spring", law, Vec3(-0.5 * kStemLength, 0.0, kR - d0),
+                                          Vec3::UnitX(), "    friction: {steel: 0.8}\n",
+                                          "  duration: 1\n  time_step: 1.0e-5\n  mass_scaling: 1.0e6\n"
+                                          "  gravity: [0, 0, 0]\n"));
     const Scenario sc = read_scenario(dir / "scenario.yaml");
     BuiltScenario built = build_scenario(sc);
     // Moving from the start, so the run's energy check counts the imposed motion as supplied.

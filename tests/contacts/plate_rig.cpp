@@ -28,9 +28,10 @@ constexpr const char* kUrdf = R"(<?xml version="1.0"?>
 </robot>
 )";
 
-std::string scenario_yaml(const std::string& law, const Vec3& start, const Vec3& direction) {
-  return fmt::format(
-      R"(name: plate-contact
+}  // namespace
+
+std::string flat_plate_scenario_head(const std::string& name) {
+  return fmt::format(R"(name: {}
 machine: flat-plate.urdf
 motion:
   - joint: plate_mount
@@ -39,8 +40,15 @@ materials:
   wheat:
     wall_density: 1500
     youngs_modulus: 5.0e9
-    contact: {{steel: {law}}}
-stems:
+)", name);
+}
+
+std::string one_segment_plate_scenario(const std::string& name, const std::string& law,
+                                       const Vec3& start, const Vec3& direction,
+                                       const std::string& material_extra, const std::string& simulation) {
+  return flat_plate_scenario_head(name) + fmt::format(
+      R"(    contact: {{steel: {law}}}
+{material_extra}stems:
   - material: wheat
     length: {length}
     outer_diameter: {diameter}
@@ -49,17 +57,14 @@ stems:
     placement: {{type: line, start: [{sx:.17g}, {sy:.17g}, {sz:.17g}],
                 direction: [{dx:.17g}, {dy:.17g}, {dz:.17g}]}}
 simulation:
-  duration: 0.001
-  gravity: [0, 0, 0]
-output:
+{simulation}output:
   vtk: false
 )",
-      fmt::arg("law", law), fmt::arg("length", kStemLength), fmt::arg("diameter", kStemDiameter),
-      fmt::arg("sx", start.x()), fmt::arg("sy", start.y()), fmt::arg("sz", start.z()),
-      fmt::arg("dx", direction.x()), fmt::arg("dy", direction.y()), fmt::arg("dz", direction.z()));
+      fmt::arg("law", law), fmt::arg("material_extra", material_extra), fmt::arg("length", kStemLength),
+      fmt::arg("diameter", kStemDiameter), fmt::arg("sx", start.x()), fmt::arg("sy", start.y()),
+      fmt::arg("sz", start.z()), fmt::arg("dx", direction.x()), fmt::arg("dy", direction.y()),
+      fmt::arg("dz", direction.z()), fmt::arg("simulation", simulation));
 }
-
-}  // namespace
 
 void write_flat_plate_rig(const std::filesystem::path& dir, double size, int nx, int ny) {
   write_plate_obj(dir / "plate.obj", size, nx, ny);
@@ -71,7 +76,9 @@ PlateContact plate_contact(const std::string& law, int nx, int ny, const Vec3& c
   TempDir dir("plate");
   write_flat_plate_rig(dir.path(), kPlateSize, nx, ny);
   const Vec3 start = centre - 0.5 * kStemLength * direction;
-  write_text(dir / "scenario.yaml", scenario_yaml(law, start, direction));
+  write_text(dir / "scenario.yaml",
+             one_segment_plate_scenario("plate-contact", law, start, direction, "",
+                                        "  duration: 0.001\n  gravity: [0, 0, 0]\n"));
   const Scenario sc = read_scenario(dir / "scenario.yaml");
   BuiltScenario built = build_scenario(sc);
   EXPECT_EQ(

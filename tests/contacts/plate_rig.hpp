@@ -26,6 +26,19 @@ struct PlateContact {
   Vec3 on_stem = Vec3::Zero();   // N, state.force of the stem segment
 };
 
+/// The head of a scenario on that rig (write_flat_plate_rig): its name, the held plate, and the
+/// start of the wheat material (wall density 1500 kg/m^3, E 5 GPa); the caller goes on with the
+/// material's other keys, indented four spaces, and the rest of the scenario.
+std::string flat_plate_scenario_head(const std::string& name);
+
+/// A scenario on that rig: one single-segment wheat straw (kStemDiameter, kStemLength, wall
+/// 0.5 mm) from `start` along unit `direction`, its contact block against steel `law`, more
+/// wheat material keys `material_extra` (indented four spaces, each line ending in a newline)
+/// and the `simulation:` keys `simulation` (indented two spaces).
+std::string one_segment_plate_scenario(const std::string& name, const std::string& law,
+                                       const Vec3& start, const Vec3& direction,
+                                       const std::string& material_extra, const std::string& simulation);
+
 /// Writes `plate.obj` (an nx x ny grid of side `size`, m, centred at the origin, normal +z) and
 /// `flat-plate.urdf` (that plate on the held prismatic joint `plate_mount`) into `dir`.
 void write_flat_plate_rig(const std::filesystem::path& dir, double size, int nx, int ny);

@@ -90,16 +90,7 @@ double pile_move(double mu_straw, double settle, double watch) {
   };
   for (const double y : {-2.0 * R, 0.0, 2.0 * R}) straw(y, R);
   for (const double y : {-R, R}) straw(y, R + std::sqrt(3.0) * R);
-  const auto file = dir.write("pile.yaml", fmt::format(R"(name: repose
-machine: flat-plate.urdf
-motion:
-  - joint: plate_mount
-    profile: {{type: hold}}
-materials:
-  wheat:
-    wall_density: 1500
-    youngs_modulus: 5.0e9
-    shear_modulus: 4.0e8
+  const auto file = dir.write("pile.yaml", flat_plate_scenario_head("repose") + fmt::format(R"(    shear_modulus: 4.0e8
     joint_damping: 0.05
     contact:
       steel: {{params: {}}}

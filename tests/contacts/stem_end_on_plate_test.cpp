@@ -58,16 +58,7 @@ TEST(StemEndOnPlate, AStemStandingOnItsEndUnderALoadCompressesInSeriesAndStaysOn
   test::TempDir dir("end-on-plate");
   test::write_flat_plate_rig(dir.path(), 0.1, 2, 2);
   const double load = 20.0;  // N, below the 27 N Euler load of this free-top column
-  const auto file = dir.write("stand.yaml", fmt::format(R"(name: stand
-machine: flat-plate.urdf
-motion:
-  - joint: plate_mount
-    profile: {{type: hold}}
-materials:
-  wheat:
-    wall_density: 1500
-    youngs_modulus: 5.0e9
-    shear_modulus: 4.0e8
+  const auto file = dir.write("stand.yaml", test::flat_plate_scenario_head("stand") + fmt::format(R"(    shear_modulus: 4.0e8
     contact:
       steel: {{params: {}}}
     friction: {{steel: 0.27}}
