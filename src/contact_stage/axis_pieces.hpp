@@ -33,17 +33,6 @@ inline bool clip_quadratic(double A, double B, double C, double& lo, double& hi)
   return lo < hi;
 }
 
-/// min over s in [lo, hi] of A s^2 + 2 B s + C (A >= 0).
-inline double quadratic_min(double A, double B, double C, double lo, double hi) {
-  auto value = [&](double s) { return (A * s + 2.0 * B) * s + C; };
-  double best = std::min(value(lo), value(hi));
-  if (A > 1e-18) {
-    const double s = -B / A;
-    if (s > lo && s < hi) best = std::min(best, value(s));
-  }
-  return best;
-}
-
 /// Where in [lo, hi] A s^2 + 2 B s + C takes its minimum (A >= 0; the lower end on a tie).
 inline double quadratic_argmin(double A, double B, double C, double lo, double hi) {
   auto value = [&](double s) { return (A * s + 2.0 * B) * s + C; };
@@ -53,6 +42,12 @@ inline double quadratic_argmin(double A, double B, double C, double lo, double h
     if (s > lo && s < hi && value(s) < value(best_s)) best_s = s;
   }
   return best_s;
+}
+
+/// min over s in [lo, hi] of A s^2 + 2 B s + C (A >= 0).
+inline double quadratic_min(double A, double B, double C, double lo, double hi) {
+  const double s = quadratic_argmin(A, B, C, lo, hi);
+  return (A * s + 2.0 * B) * s + C;
 }
 
 /// The pieces of [lo, hi] between the history nodes of `segment` (and lo, hi), each with its

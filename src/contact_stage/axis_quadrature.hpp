@@ -95,6 +95,7 @@ struct CapEndRate {
   GeometryRate deep_rate;  // d(overlap of the cap with the partner capsule)/dt
 };
 
+/// The points of one integration direction, in increasing s along the run's own axis.
 struct AxisRun {
   std::uint8_t side = 0;  // 0: along a's axis (own stem a), 1: along b's axis (own stem b)
   int segment = -1;       // the segment whose axis the run follows

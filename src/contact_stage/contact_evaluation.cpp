@@ -176,20 +176,18 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
                       rigid * side.curves->elastic_slope(p.overlap, side.branch, alone.force, alone.slope);
         own[i] = (1.0 - rigid) * own[i] + rigid * p.overlap;
       }
+      const double blended = (1.0 - rigid) * e + rigid * e_alone;  // J/m
       if (p.cap_end != AxisPoint::kNoEnd) {
         // The point's energy w0 (sin^2 theta + c^2) ((1 - c^2) e_series + c^2 e_alone): its
         // derivatives in c and sin^2 theta (axis_quadrature.hpp, CapEndRate).
         const CapEndRate& end = q.cap_ends[p.cap_end];
         const double c = end.present ? end.c : 0.0;
-        const double blended = (1.0 - rigid) * e + rigid * e_alone;
         const double factor = p.weight > 0.0 && p.cap_base_weight > 0.0 ? p.weight / p.cap_base_weight : 0.0;
         sums.energy_per_cap_cos[p.cap_end] +=
             p.cap_base_weight * 2.0 * c * (blended + factor * (e_alone - e));
         sums.energy_per_sin2 += p.cap_base_weight * blended;
-        e = blended;
-      } else {
-        e = (1.0 - rigid) * e + rigid * e_alone;
       }
+      e = blended;
     }
     own[i] *= p.history_share;
     point_force[i] = f * p.weight;

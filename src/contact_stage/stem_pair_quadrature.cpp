@@ -67,9 +67,10 @@ CapEndRate cap_end_rate(const SegmentAxis& X, const SegmentAxis& Y, const Vec3& 
 }
 
 /// The free ends of segment x against segment y's capsule (index 0: s = 0, 1: s = l), and the
-/// rates of those with c > 0 into rates[0], rates[1] (the others: present = false).
+/// rates of those with c > 0 into rates[0], rates[1] (the others: present = false);
+/// `owner_side`: 0 if x is the pair's segment a.
 std::array<PairEnd, 2> pair_ends(const Model& model, const SegmentAxis& X, const SegmentAxis& Y,
-                                 int x, double reach, CapEndRate* rates) {
+                                 int x, double reach, std::uint8_t owner_side, CapEndRate* rates) {
   std::array<PairEnd, 2> ends;
   const std::uint8_t free_bits = model.segments.free_ends[x];
   for (int e = 0; e < 2; ++e) {
@@ -88,11 +89,10 @@ std::array<PairEnd, 2> pair_ends(const Model& model, const SegmentAxis& X, const
     end.normal = gap / dist;
     end.c = std::max(0.0, -end.outward.dot(end.normal));
     if (end.c > 0.0) {
-      const std::uint8_t side = rates[e].owner_side;
       rates[e] = cap_end_rate(X, Y, end.point, end.outward, end.normal, dist, t,
                               t_raw > 0.0 && t_raw < Y.length);
       rates[e].present = true;
-      rates[e].owner_side = side;
+      rates[e].owner_side = owner_side;
       rates[e].c = end.c;
     }
   }
@@ -175,11 +175,12 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
     spans[span_count++] = {a, b};
     lo = std::min(lo, a);
     hi = std::max(hi, b);
-    const double piece_min = quadratic_min(pc.A, pc.B, pc.C, a, b) + reach * reach;
+    const double s_min = quadratic_argmin(pc.A, pc.B, pc.C, a, b);
+    const double piece_min = (pc.A * s_min + 2.0 * pc.B) * s_min + pc.C + reach * reach;
     if (piece_min < deepest_sq) {
       deepest_sq = piece_min;
       deepest_piece = i;
-      deepest_s = quadratic_argmin(pc.A, pc.B, pc.C, a, b);
+      deepest_s = s_min;
     }
   }
   if (!(hi > lo)) return;
@@ -373,13 +374,10 @@ void stem_pair_quadrature(const Model& model, const std::vector<SegmentAxis>& ax
   }
   const bool any_free = (model.segments.free_ends[a] | model.segments.free_ends[b]) != 0;
   std::array<PairEnd, 2> ends_a{}, ends_b{};
-  for (int e = 0; e < 4; ++e) {
-    q.cap_ends[e].present = false;
-    q.cap_ends[e].owner_side = e < 2 ? 0 : 1;
-  }
+  for (CapEndRate& end : q.cap_ends) end.present = false;
   if (any_free) {
-    ends_a = pair_ends(model, A, B, a, reach, &q.cap_ends[0]);
-    ends_b = pair_ends(model, B, A, b, reach, &q.cap_ends[2]);
+    ends_a = pair_ends(model, A, B, a, reach, 0, &q.cap_ends[0]);
+    ends_b = pair_ends(model, B, A, b, reach, 1, &q.cap_ends[2]);
   }
   q.axis_cos = A.direction.dot(B.direction);
   q.axis_cross = A.direction.cross(B.direction);
