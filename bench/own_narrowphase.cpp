@@ -70,7 +70,7 @@ OwnNarrowphaseTiming time_own_narrowphase(const Model& model, const State& state
   const double dt = model.time_step;
   AxisQuadrature q;
   ContactResult result;
-  std::vector<HistoryCandidate> history;
+  HistoryWrites history;
   std::vector<int> triangles;
   // Segment axes, once per step in the contact stage (a per-segment cost, not per pair).
   std::vector<SegmentAxis> axes;

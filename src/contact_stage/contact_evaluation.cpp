@@ -106,10 +106,16 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
                            const PlasticLaw* law_b, const ContactLaws& laws,
                            const AxisQuadrature& q,
                            std::array<double, AxisQuadrature::kMaxPoints>& point_force,
-                           std::vector<HistoryCandidate>& history, bool want_elastic) {
+                           HistoryWrites& history, bool want_elastic) {
   NormalSums sums;
   PointBranch side_a, side_b;
   std::array<double, AxisQuadrature::kMaxPoints> own;  // m, the run's own stem's deformation
+  // The side's state for the plastic-work ledger (PlasticWorkLedger::add_points).
+  auto record = [&](const PlasticLaw& law, const HistoryAt& at, const PointBranch& side, double d,
+                    double length) {
+    if (!(d > 0.0) || !(length > 0.0)) return;
+    history.points.push_back({&law, at, d, side.d_max, length, 0, side.damaged});
+  };
   for (int i = 0; i < q.count; ++i) {
     const AxisPoint& p = q.points[i];
     if (p.end_stiffness > 0.0) {
@@ -133,6 +139,7 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
       e = s.energy;
       if (want_elastic) k_elastic = side_a.curves->elastic_slope(p.overlap, side_a.branch, f, k);
       own[i] = p.overlap;
+      record(law_a, p.hist_a, side_a, p.overlap, p.weight);
     } else {
       const bool along_b = q.runs[p.run].side == 1;
       // Stem pair: the overlap is shared in series, f_a(d_a) = f_b(d_b), d_a + d_b = delta;
@@ -157,6 +164,9 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
         k = (ka > 0.0 && kb > 0.0) ? ka * kb / (ka + kb) : 0.0;
         e = split.state1.energy + split.state2.energy;
         own[i] = along_b ? split.d2 : split.d1;
+        const double series_length = (1.0 - p.rigid_partner) * p.weight;
+        record(law_a, p.hist_a, side_a, split.d1, series_length);
+        record(*law_b, p.hist_b, side_b, split.d2, series_length);
         if (want_elastic) {
           const double ea = side_a.curves->elastic_slope(split.d1, side_a.branch, f, ka);
           const double eb = side_b.curves->elastic_slope(split.d2, side_b.branch, f, kb);
@@ -169,6 +179,7 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
         const PointBranch& side = along_b ? side_b : side_a;
         const PlasticCurveSet::State alone = side.curves->evaluate(p.overlap, side.branch);
         e_alone = alone.energy;
+        record(along_b ? *law_b : law_a, along_b ? p.hist_b : p.hist_a, side, p.overlap, rigid * p.weight);
         f = (1.0 - rigid) * f + rigid * alone.force;
         k = (1.0 - rigid) * k + rigid * alone.slope;
         if (want_elastic)
@@ -201,7 +212,7 @@ NormalSums line_law_forces(const Model& model, const State& state, const Plastic
     const AxisRun& run = q.runs[r];
     const bool along_b = run.side == 1 && laws.b != nullptr;
     write_run_history(model, state, q, run, own, along_b ? *laws.b : *laws.a,
-                      along_b ? laws.partner_of_b : laws.partner_of_a, history);
+                      along_b ? laws.partner_of_b : laws.partner_of_a, history.candidates);
   }
   return sums;
 }
@@ -329,7 +340,7 @@ void apply_history(const std::vector<const std::vector<HistoryCandidate>*>& list
 
 void evaluate_contact(const Model& model, const State& state, int a, const PartnerMotion& partner,
                       const ContactLaws& laws, const AxisQuadrature& q, double dt, Vec3* spring,
-                      ContactResult& out, std::vector<HistoryCandidate>& history) {
+                      ContactResult& out, HistoryWrites& history) {
   out = ContactResult{};
   // The spring force the contact carried; dropped unless the friction below carries it on (a
   // contact that ends, or carries no normal force, loses its friction history).

@@ -32,6 +32,29 @@ struct HistoryCandidate {
   std::uint8_t support = 0;       // 1: a node just past a run end (interpolation support only)
 };
 
+/// One side of a quadrature point as the plastic law saw it this step, for the plastic-work
+/// ledger (PlasticWorkLedger::add_points): the law, where the point reads its history, the
+/// deformation the side took and the history it read (D0).
+struct PlasticPoint {
+  const PlasticLaw* law = nullptr;
+  HistoryAt at;
+  double deformation = 0.0;  // m, this side's part of the point's overlap
+  double d_max = 0.0;        // m, the history the law read, at.d_max(state) before the step's raise
+  double length = 0.0;       // m of axis: the point's weight times the side's share of it
+  std::int32_t block = 0;    // the contact's power block (deterministic sums)
+  bool damaged = false;      // the damage flag the law read
+};
+
+/// What a contact writes into the plastic history: the node candidates and the points' states.
+struct HistoryWrites {
+  std::vector<HistoryCandidate> candidates;
+  std::vector<PlasticPoint> points;
+  void clear() {
+    candidates.clear();
+    points.clear();
+  }
+};
+
 struct ContactResult {
   bool active = false;
   bool force_free = false;  // active, but every force and torque below is zero
@@ -62,10 +85,11 @@ ContactLaws link_laws(const Model& model, const ContactMatrix& matrix, int a, in
 /// `dt` (s): the step the tangential spring is stretched over (0 at the initial evaluation);
 /// `spring` (N, world): the contact's carried Cundall–Strack force, updated in place and zeroed
 /// when the contact carries no normal force (null: no spring friction). Line laws append the
-/// deformation history nodes reach to `history`.
+/// deformation history nodes reach to `history.candidates` and every point side's state to
+/// `history.points` (with block 0: the caller tags them).
 void evaluate_contact(const Model& model, const State& state, int a, const PartnerMotion& partner,
                       const ContactLaws& laws, const AxisQuadrature& q, double dt, Vec3* spring,
-                      ContactResult& out, std::vector<HistoryCandidate>& history);
+                      ContactResult& out, HistoryWrites& history);
 
 /// Raises d_max (and its partner) and the damage flag of each station with the candidates.
 /// The result does not depend on the order of the candidates (largest deformation wins, ties

@@ -111,7 +111,7 @@ class DemContactStage final : public ContactStage {
   static constexpr long kPowerBlock = 256;
   static constexpr long kPrefetchAhead = 8;  // contacts
   std::vector<ContactPower> block_power_;
-  std::vector<ThreadBuffer<std::vector<HistoryCandidate>>> history_by_thread_;  // this step's candidates
+  std::vector<ThreadBuffer<HistoryWrites>> history_by_thread_;  // this step's candidates and points
   std::vector<int> seg_offsets_, seg_entries_;  // per segment: 2 * contact + side
   std::vector<std::uint8_t> reached_;  // per station: an own run's candidate this step (apply_history)
   double absorbed_elastic_work_ = 0.0;  // J, work absorbed by elastic normal forces
@@ -119,6 +119,7 @@ class DemContactStage final : public ContactStage {
   double initial_elastic_energy_ = 0.0;  // J, at the first compute (the initial state)
   bool computed_ = false;                // compute() has run: initial_elastic_energy_ is set
   PlasticWorkLedger plastic_work_;       // from the laws' curves
+  int history_threads_ = 0;              // threads of the last compute (history_by_thread_ in use)
   // The positions and link poses the pair list was built from (checkpoints rebuild it).
   std::vector<Vec3> rebuild_position_;
   std::vector<Quat> rebuild_orientation_;
@@ -344,6 +345,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
     const bool adaptive = model.adaptive_time_step;
     history_by_thread_.resize(std::max<std::size_t>(history_by_thread_.size(), threads));
     for (auto& h : history_by_thread_) h.items.clear();
+    history_threads_ = threads;
     if (threads > kMaxThreads)  // choose_threads and --threads keep to it (app/thread_choice.hpp)
       throw std::logic_error(fmt::format("at most {} threads (got {})", kMaxThreads, threads));
     forces_by_thread_.resize(std::max<std::size_t>(forces_by_thread_.size(), threads));
@@ -354,7 +356,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
       thread_local AxisQuadrature q;
       ContactResult r;
       const int thread = omp_get_thread_num();
-      std::vector<HistoryCandidate>& history = history_by_thread_[thread].items;
+      HistoryWrites& history = history_by_thread_[thread].items;
       std::vector<ContactForces>& forces = forces_by_thread_[thread].items;
 #pragma omp for schedule(dynamic, 1)
       for (long block = 0; block < blocks; ++block) {
@@ -402,7 +404,10 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
             partner.angular_velocity = link_spin_[c.link];
             partner.mass = 0.0;
           }
+          const std::size_t points_before = history.points.size();
           evaluate_contact(model, state, a, partner, laws, q, dt, &springs_[k], r, history);
+          for (std::size_t i = points_before; i < history.points.size(); ++i)
+            history.points[i].block = static_cast<std::int32_t>(block);
           sums.elastic_energy += r.elastic_energy;
           if (!r.active) continue;
           // Forces in this thread's list, or active without force (nothing to gather).
@@ -500,11 +505,14 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
 
 void DemContactStage::update_history(const Model& model, State& state) {
   std::vector<const std::vector<HistoryCandidate>*> lists;
-  for (const auto& history : history_by_thread_) lists.push_back(&history.items);
-  if (matrix_) plastic_work_.add_step(model, *matrix_, state, lists);  // before the history is raised
+  std::vector<const std::vector<PlasticPoint>*> points;
+  for (int t = 0; t < history_threads_; ++t) {
+    lists.push_back(&history_by_thread_[static_cast<std::size_t>(t)].items.candidates);
+    points.push_back(&history_by_thread_[static_cast<std::size_t>(t)].items.points);
+  }
   // Each thread raises the stations of its own range, reading every thread's candidates.
   std::size_t candidates = 0;
-  for (const auto& history : history_by_thread_) candidates += history.items.size();
+  for (const auto* list : lists) candidates += list->size();
   const auto stations = static_cast<long>(state.d_max.size());
   const int threads = candidates >= static_cast<std::size_t>(kParallelMinItems) ? omp_get_max_threads() : 1;
   reached_.resize(state.d_max.size());
@@ -512,6 +520,7 @@ void DemContactStage::update_history(const Model& model, State& state) {
     const auto [first, last] = thread_block(stations, omp_get_num_threads(), omp_get_thread_num());
     apply_history(lists, state, static_cast<int>(first), static_cast<int>(last), reached_);
   });
+  plastic_work_.add_points(model, state, points, block_power_.size());  // after the raise
 }
 
 double DemContactStage::residual_deformation(const Model& model, const State& state,

@@ -1,21 +1,24 @@
 #pragma once
 // The plastic work of the contacts (physics.md §5, issue 10 item 5), computed from the laws'
-// curves, not from the contact forces. A contact with deformation d at a stem location whose
-// history rises from D0 to D1 this step dissipates, per unit length,
-//   [W(max(d, D0)) - W(D0)] + [e(d; max(d, D0)) - e(d; D1)],
-// W(D) = E_v(D) - e(D; D) the area between the virgin curve and the unloading branch from D
-// (plus the force drop's energy where the location cracks), e(d; D) the energy the branch of D
-// stores at d. The first term is the loading past D0 on the virgin curve, the second the
-// energy a contact under the history loses when another contact raises it (a straw between
-// two plates: the contact carrying the weight sets d_max, the other sits just under it on the
-// branch). Summed over every contact pressing the location, at the history nodes, each
-// standing for its node spacing of axis. A law whose forces disagreed with its own curves
-// would leave the energy balance open.
-#include <cstdint>
+// curves, not from the contact forces, at the quadrature points the forces act at.
+//
+// A point's side stores U(d; D) per unit length under the history D it reads:
+//   U(d; D) = e(d; D)             for d <= D (the unloading/reloading branch of D),
+//   U(d; D) = E_v(d) - W(D)       for d >  D (on the virgin curve past D),
+// with E_v the virgin curve's energy, e(d; D) what the branch of D stores at d and
+// W(D) = E_v(D) - e(D; D) the area between the virgin curve and the branch (plus the force
+// drop's energy where the location cracks). At a fixed history the point's force is dU/dd, so
+// the forces' work on it is the change of U; what the history's raise from D0 to D1 (the
+// interpolated d_max before and after the step's candidates) takes out of U at the step's
+// deformation d is dissipated:
+//   w = U(d; D0) - U(d; D1) = [W(max(d, D0)) - W(D0)] + [e(d; max(d, D0)) - e(d; D1)]
+// for D1 >= max(d, D0), and W(D1) - W(D0) for D1 < d (the interpolant short of the point: the
+// rest of the loading is booked when the history reaches it). Summed over the points' sides,
+// each standing for its share of axis. A law whose forces disagreed with its own curves would
+// leave the energy balance open.
 #include <vector>
 
 #include "contact_stage/contact_evaluation.hpp"
-#include "contact_stage/contact_matrix.hpp"
 #include "model/model.hpp"
 #include "model/state.hpp"
 
@@ -23,45 +26,28 @@ namespace stemsim {
 
 class PlasticWorkLedger {
  public:
-  /// Adds the work of this step's history candidates, read against the history before they
-  /// are applied (call before apply_history). The terms are summed in a sorted order, so the
-  /// total does not depend on which thread found which candidate.
-  void add_step(const Model& model, const ContactMatrix& matrix, const State& state,
-                const std::vector<const std::vector<HistoryCandidate>*>& candidates);
+  /// Adds the work of this step's point sides, read against the history after the step's
+  /// candidates raised it (call after apply_history). `lists`: one per thread of the step,
+  /// each holding whole power blocks in contact order, `blocks` of them in all; the total is
+  /// summed per block, then over blocks in order, so it does not depend on the thread count.
+  void add_points(const Model& model, const State& state,
+                  const std::vector<const std::vector<PlasticPoint>*>& lists, std::size_t blocks);
   double total() const { return total_; }  // J
-  /// Continues from a total saved in a checkpoint (between steps the ledger holds only a
-  /// cache of values it can compute again).
+  /// Continues from a total saved in a checkpoint (between steps the ledger holds nothing
+  /// else).
   void restore_total(double total) { total_ = total; }
 
  private:
-  struct Term {
-    int station;
-    double deformation;
-    std::int16_t partner;
-    double work;  // J
-  };
-  // Per station, this step: the deepest candidate (the new d_max) and whether it cracks.
-  std::vector<double> deepest_;
-  std::vector<std::int16_t> partner_;
-  std::vector<char> cracks_;
-  std::vector<Term> terms_;
+  std::vector<double> block_work_;  // J, this step per power block
   double total_ = 0.0;
-  // Per station: W of the last (d_max, damaged, partner) it was evaluated at. A location
-  // loaded step after step reads W at its old d_max, which the step before evaluated as its
-  // new one. A cache only: a miss computes the same value.
-  struct KnownWork {
-    double d_max = -1.0;
-    std::int16_t partner = -1;
-    bool damaged = false;
-    double work = 0.0;  // J/m
-  };
-  std::vector<KnownWork> known_;
-  double work_at(const PairLaw& law, int station, double d_max, std::int16_t partner, bool damaged,
-                 bool starts_damaged);
 };
 
-/// W(D) per unit length (J/m) of a location of a stem with history D under `law` (see the
-/// file comment); 0 for laws without plastic history and D <= 0.
-double location_plastic_work(const PairLaw& law, double d_max, bool damaged, bool starts_damaged);
+/// W(D) per unit length (J/m) of a location with history D under `law` (see the file
+/// comment); 0 for D <= 0.
+double location_plastic_work(const PlasticLaw& law, double d_max, bool damaged, bool starts_damaged);
+/// w of the file comment, J/m: what the raise of a point's history from (d0, damaged0) to
+/// (d1, damaged1) dissipates at deformation d.
+double point_plastic_work(const PlasticLaw& law, double d, double d0, bool damaged0, double d1,
+                          bool damaged1, bool starts_damaged);
 
 }  // namespace stemsim

@@ -5,9 +5,8 @@
 // eight equal density bins from the first contact to the densest record: the mean pressure of
 // each bin is above the one before (single records may dip when a straw slips: that is the
 // bed, not the law). The record is quasi-static where the bed carries load, the summary's
-// Faborode fit describes it, and the energy balance closes within 2 % (32 history nodes per
-// 17.5 mm segment: at 8 the nodes book 11 % more plastic work than the forces did on the short
-// crossing chords; README "Phases, bulk compression").
+// Faborode fit describes it, and the energy balance closes within 0.5 % (32 history nodes per
+// 17.5 mm segment; README "Phases, bulk compression").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -101,14 +100,13 @@ TEST(QuasiStaticLoading, BulkPressureRisesWithDensityFromFirstContactToTheDenses
   std::ifstream in(dir / "out" / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_GT(s.at("faborode").at("r2").get<double>(), 0.95);
-  // Conservation of energy (physics.md §5): work in = stored + dissipated, within 2 %. Measured
-  // 0.0127 (with the friction springs' energy counted as stored, the cap blend a potential and
-  // the springs on the elastic stiffness). Of the 1.27 %, 0.74 % is the history nodes booking
-  // more plastic work than the contact forces did (0.0057 J of 0.77 J; 0.0022 J at 48 nodes,
-  // balance 0.0082), the rest is spread over the contacts (README "A quasi-static loading").
-  EXPECT_LT(s.at("energy").at("balance_error").get<double>(), 0.02);
-  // The plastic work from the curves at the nodes and from the contact forces (work absorbed
-  // less energy stored) agree within the node discretisation: 2 % at 32 nodes per segment.
+  // Conservation of energy (physics.md §5): work in = stored + dissipated, within 0.5 %, the
+  // plastic work booked from the laws' curves at the quadrature points. Measured 0.0003 (0.0127
+  // when the ledger booked at the history nodes, 0.0096 now at 8 nodes per segment).
+  EXPECT_LT(s.at("energy").at("balance_error").get<double>(), 0.005);
+  // The plastic work from the curves and from the contact forces (work absorbed less energy
+  // stored, integrated with the step's powers: first order in the step) agree within 2 %
+  // (measured 0.9 %).
   const double from_curves = s.at("energy").at("dissipated").at("plastic").get<double>();
   const double from_forces = s.at("extra").at("plastic_work_from_forces").get<double>();
   EXPECT_NEAR(from_curves, from_forces, 0.02 * from_forces);

@@ -13,7 +13,8 @@ if(TARGET stemsim_app AND TARGET stemsim)
     fracture_energy_test.cpp
     sampled_law_test.cpp
     stem_end_test.cpp
-    cap_blend_energy_test.cpp)
+    cap_blend_energy_test.cpp
+    plastic_work_ledger_test.cpp)
   target_link_libraries(plastic_sim_tests PRIVATE stemsim_app stemsim_test_support
     GTest::gtest_main)
   if(STEMSIM_SANITIZE)

@@ -208,9 +208,9 @@ TEST(CrossingHistory, PlasticWorkFromTheCurvesEqualsTheWorkOfThePress) {
     std::printf("crossed pair, phi %.0f: press work %.6g J, ledger %.6g J\n", phi_deg, work,
                 pair.plastic_work());
     ASSERT_GT(work, 0.0);
-    // Measured 0.55 % (90 deg) and 0.1 % (30 deg) at 32 nodes per segment: the nodal sum of
-    // the ledger against the chord's Gauss points (2.5 % / 0.5 % at the automatic 12 nodes).
-    EXPECT_NEAR(pair.plastic_work() / work, 1.0, 0.01);
+    // Measured 0.03 % (90 deg) and 0.01 % (30 deg) at 32 nodes per segment: the ledger books
+    // at the quadrature points the forces act at (0.55 % / 0.1 % when it booked at the nodes).
+    EXPECT_NEAR(pair.plastic_work() / work, 1.0, 0.005);
   }
 }
 

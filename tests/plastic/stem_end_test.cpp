@@ -169,24 +169,31 @@ TEST_F(StemEnd, EndToEndIsTheTwoEndLawsInSeries) {
   }
 }
 
-TEST_F(StemEnd, PlasticWorkOfAnEndDrivenIntoASideOverAJointIsTheChordIntegral) {
-  // The end driven at 0.05 m/s straight into the side over the joint between its segments 4
-  // and 5 (the side held in place, both kinematic), to 0.3 mm: the plastic work booked from the
-  // law's curves equals the integral of W(d) = virgin work - stored energy over the final chord.
-  // (A run cut at a joint continues into the neighbour's first node; that continuation must not
-  // raise the node above what the neighbour's own run gives, or the work there goes unbooked:
-  // 53 % of the integral was booked before.)
-  const double reach = 2.0 * R_, target = 0.3e-3, speed = 0.05;  // m, m, m/s
-  State state = built_.state;
+/// The end driven at 0.05 m/s straight into the side over the joint between its segments 4
+/// and 5 (the side held in place, both kinematic), to 0.3 mm, with `nodes` history nodes per
+/// segment: the plastic work booked from the law's curves and the integral of
+/// W(d) = virgin work - stored energy over the final chord (J).
+struct DrivenEnd {
+  double booked = 0.0, from_forces = 0.0, integral = 0.0;
+};
+DrivenEnd drive_end_into_side(int nodes) {
+  const Scenario scenario = test::load_scenario(
+      "tests/plastic/data/two-stems.yaml", {"simulation.history_stations=" + std::to_string(nodes)});
+  const BuiltScenario built = build_scenario(scenario);
+  const PlasticLaw law = test::scenario_law(scenario, "wheat", "wheat");
+  const double R = 0.5 * scenario.stems[0].outer_diameter.nominal();
+  const double L = scenario.stems[0].length.nominal();
+  const double reach = 2.0 * R, target = 0.3e-3, speed = 0.05;  // m, m, m/s
+  State state = built.state;
   const Quat turn(Eigen::AngleAxisd(0.5 * kPi, Vec3::UnitY()));
-  const Vec3 end_point = turn * Vec3(0.5 * L_, 0, 0.02);
-  test::place_stem_rigidly(*built_.model, state, 1, turn, Vec3(0.0, 0, reach + 1e-6) - end_point);
+  const Vec3 end_point = turn * Vec3(0.5 * L, 0, 0.02);
+  test::place_stem_rigidly(*built.model, state, 1, turn, Vec3(0.0, 0, reach + 1e-6) - end_point);
   {
-    const StemInfo& moving = built_.model->stems[1];  // moving from the start (its energy is supplied)
+    const StemInfo& moving = built.model->stems[1];  // moving from the start (its energy is supplied)
     for (int i = moving.first_segment; i < moving.first_segment + moving.segment_count; ++i)
       state.velocity[i] = Vec3(0, 0, -speed);
   }
-  Simulation sim(built_.model, std::move(state));
+  Simulation sim(built.model, std::move(state));
   const StemInfo& side = sim.model().stems[0];
   const StemInfo& end = sim.model().stems[1];
   const int last = end.first_segment + end.segment_count - 1;
@@ -199,8 +206,8 @@ TEST_F(StemEnd, PlasticWorkOfAnEndDrivenIntoASideOverAJointIsTheChordIntegral) {
         st.angular_momentum[i].setZero();
         st.angular_velocity[i].setZero();
         if (info == &side) {
-          st.position[i] = built_.state.position[i];
-          st.orientation[i] = built_.state.orientation[i];
+          st.position[i] = built.state.position[i];
+          st.orientation[i] = built.state.orientation[i];
         }
       }
     }
@@ -209,17 +216,33 @@ TEST_F(StemEnd, PlasticWorkOfAnEndDrivenIntoASideOverAJointIsTheChordIntegral) {
                    sim.state().orientation[last] * Vec3(sim.model().segments.half_length[last], 0, 0);
     depth = reach - e.z();
   }
+  DrivenEnd out;
   const double h = reach - depth, half = std::sqrt(reach * reach - h * h);
-  double integral = 0.0;
   const int n = 20000;  // midpoint rule
   for (int i = 0; i < n; ++i) {
     const double t = -half + (i + 0.5) * 2.0 * half / n;
-    integral += law_->curves(false).plastic_work(reach - std::sqrt(h * h + t * t)) * 2.0 * half / n;
+    out.integral += law.curves(false).plastic_work(reach - std::sqrt(h * h + t * t)) * 2.0 * half / n;
   }
-  std::printf("[measured] end driven 0.3 mm into a side over a joint: plastic work %.5g J from the "
-              "curves, %.5g J from the forces, chord integral %.5g J\n",
-              sim.plastic_work(), sim.plastic_work_from_forces(), integral);
-  EXPECT_NEAR(sim.plastic_work() / integral, 1.0, 0.02);
+  out.booked = sim.plastic_work();
+  out.from_forces = sim.plastic_work_from_forces();
+  std::printf("[measured] end driven 0.3 mm into a side over a joint, %d nodes per segment: plastic "
+              "work %.5g J from the curves, %.5g J from the forces, chord integral %.5g J\n",
+              nodes, out.booked, out.from_forces, out.integral);
+  return out;
+}
+
+TEST(StemEndWork, PlasticWorkOfAnEndDrivenIntoASideOverAJointConvergesToTheChordIntegral) {
+  // The ledger books the work at the quadrature points under the history they read, which
+  // the nodes interpolate (below the concave chord profile between them): it converges to
+  // the chord integral as the nodes are refined (measured 3.0 % short at 12 nodes per 5 mm
+  // segment, 0.7 % at 24, 0.24 % at 48). (A run cut at a joint continues into the neighbour's
+  // first node; that continuation must not raise the node above what the neighbour's own run
+  // gives, or the work there goes unbooked: 53 % of the integral was booked before.)
+  const DrivenEnd coarse = drive_end_into_side(12), fine = drive_end_into_side(48);
+  const double coarse_error = std::abs(coarse.booked / coarse.integral - 1.0);
+  const double fine_error = std::abs(fine.booked / fine.integral - 1.0);
+  EXPECT_LT(fine_error, 0.005);
+  EXPECT_LT(fine_error, 0.25 * coarse_error);  // second order in the node spacing
 }
 
 // --- Run: an end pushed into a held side by a load -----------------------------------------
