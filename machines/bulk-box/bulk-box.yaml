@@ -44,9 +44,9 @@ bulk: {link: plate, area: 0.0484, height_at_zero: 0.035}
 simulation:
   time_step: auto
   mass_scaling: 1.0e4
-  # 32 nodes on the 25 mm segments (0.78 mm apart): the plastic work booked at the nodes then
-  # agrees with the work of the contact forces within 0.1 % (8 nodes, 3.1 mm apart, booked 8 %
-  # more than the forces did on the 2-3 mm crossing chords: energy balance 0.023).
+  # 32 nodes on the 25 mm segments (0.78 mm apart): every point of a 2-3 mm crossing chord reads
+  # a history close to its own (8 nodes, 3.1 mm apart, give 5.5 % less plastic work: 1.690
+  # against 1.789 J; the energy balance closes either way, 4.6e-4 and 1.4e-4).
   history_stations: 32
   gravity: [0, 0, -0.0981]
   seed: 1

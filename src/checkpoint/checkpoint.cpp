@@ -14,12 +14,13 @@ namespace stemsim {
 namespace {
 
 constexpr std::string_view kMagic = "STEMSIM-CHECKPOINT\n";
-constexpr std::uint32_t kFormatVersion = 6;  // 2: motion clock, phase damping, extra columns;
+constexpr std::uint32_t kFormatVersion = 7;  // 2: motion clock, phase damping, extra columns;
                                              // 3: load-driven joint forces; 4: the step
                                              // length and its extremes (adaptive steps);
                                              // 5: the VTK links frames one entry per link
                                              // (and the joints' across-axis spring);
-                                             // 6: the friction springs' stored energy
+                                             // 6: the friction springs' stored energy;
+                                             // 7: the works pending for the next half kick
 
 nlohmann::json header_json(const CheckpointHeader& h) {
   return {{"stemsim_version", h.version},   {"scenario", h.scenario_name},
@@ -80,7 +81,7 @@ void put_state(BinaryWriter& w, const State& s) {
   for (const double v : {e.kinetic, e.elastic_joints, e.elastic_contacts, e.elastic_friction,
                          e.dissipated_damping, e.friction_work,
                          e.dissipated_plastic, e.dissipated_fracture, e.external_work,
-                         e.initial_total})
+                         e.initial_total, e.pending_damping, e.pending_friction, e.pending_external})
     w.put(v);
 }
 
@@ -114,7 +115,7 @@ void get_state(BinaryReader& r, State& s) {
   for (double* v : {&e.kinetic, &e.elastic_joints, &e.elastic_contacts, &e.elastic_friction,
                     &e.dissipated_damping, &e.friction_work,
                     &e.dissipated_plastic, &e.dissipated_fracture, &e.external_work,
-                    &e.initial_total})
+                    &e.initial_total, &e.pending_damping, &e.pending_friction, &e.pending_external})
     r.get(*v);
 }
 

@@ -452,10 +452,13 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
   const double damping_force = normal_total - sums.force;
   if (damping_force != 0.0) {
     const Vec3 f = damping_force * normal;
+    out.damping_force_a = f;
+    out.damping_torque_a = (centroid_a - centre_a).cross(f);
+    out.damping_torque_b = (centroid_b - partner.reference).cross(-f);
     out.force_a += f;
-    out.torque_a += (centroid_a - centre_a).cross(f);
+    out.torque_a += out.damping_torque_a;
     out.force_b -= f;
-    out.torque_b += (centroid_b - partner.reference).cross(-f);
+    out.torque_b += out.damping_torque_b;
     out.damping_power += damping_force * approach;
   }
 
@@ -489,10 +492,13 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
       force = fr.force;
       out.friction_power += fr.dissipated_power;
     }
+    out.friction_force_a = force;
+    out.friction_torque_a = (contact - centre_a).cross(force);
+    out.friction_torque_b = (contact - partner.reference).cross(-force);
     out.force_a += force;
-    out.torque_a += (contact - centre_a).cross(force);
+    out.torque_a += out.friction_torque_a;
     out.force_b -= force;
-    out.torque_b += (contact - partner.reference).cross(-force);
+    out.torque_b += out.friction_torque_b;
   }
 }
 

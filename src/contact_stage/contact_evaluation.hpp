@@ -67,6 +67,11 @@ struct ContactResult {
                                  // friction: its storage rate plus the dissipation)
   double tangential_energy = 0.0;  // J stored in the tangential spring
   double stiffness = 0.0;  // N/m, the stiffest of the normal tangent and the tangential spring
+  // The normal damping's and the friction's shares of the forces above (on a, the partner's is
+  // minus; torques on a and on the partner), whose work the energy ledger books
+  // (sim/work_booking.hpp).
+  Vec3 damping_force_a = Vec3::Zero(), damping_torque_a = Vec3::Zero(), damping_torque_b = Vec3::Zero();
+  Vec3 friction_force_a = Vec3::Zero(), friction_torque_a = Vec3::Zero(), friction_torque_b = Vec3::Zero();
 };
 
 struct ContactLaws {

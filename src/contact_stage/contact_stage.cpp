@@ -36,7 +36,8 @@ struct LinkContact {
 class DemContactStage final : public ContactStage {
  public:
   explicit DemContactStage(const Model& model);
-  ContactPower compute(const Model& model, State& state, StageTimer& timer, double dt) override;
+  ContactPower compute(const Model& model, State& state, StageTimer& timer, double dt,
+                       BookedForces* booked = nullptr) override;
   void update_history(const Model& model, State& state) override;
   double plastic_work(const Model&, const State&) const override { return plastic_work_.total(); }
   double plastic_work_from_forces() const override {
@@ -57,7 +58,7 @@ class DemContactStage final : public ContactStage {
  private:
   void update_machine(State& state);
   void rebuild_contacts(const Model& model, const State& state);
-  void gather(const Model& model, State& state, ContactPower& power);
+  void gather(const Model& model, State& state, ContactPower& power, BookedForces* booked);
 
   const ContactMatrix* matrix_ = nullptr;
   const MachineModel* machine_ = nullptr;
@@ -86,6 +87,9 @@ class DemContactStage final : public ContactStage {
   struct ContactForces {
     Vec3 force_a, torque_a, torque_b;  // N, N m on a, and on the partner (its force is -force_a)
     double lambda;  // 1/s^2, stiffness x both bodies' mobility (adaptive steps)
+    // The normal damping's and the friction's shares (ContactResult), for BookedForces.
+    Vec3 damping_a, damping_torque_a, damping_torque_b;
+    Vec3 friction_a, friction_torque_a, friction_torque_b;
   };
   static constexpr std::uint8_t kNoContact = 0, kForceFree = 1, kForcesIn = 2;
   static_assert(kMaxThreads <= 256 - kForcesIn, "a thread's tag must fit active_'s byte");
@@ -328,7 +332,7 @@ void DemContactStage::carry_grown(const ContactHistory& h) {
 }
 
 ContactPower DemContactStage::compute(const Model& model, State& state, StageTimer& timer,
-                                      double dt) {
+                                      double dt, BookedForces* booked) {
   ContactPower power;
   timer.time(Stage::Machine, [&] { update_machine(state); });
   timer.time(Stage::Broadphase, [&] {
@@ -419,7 +423,9 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
               lambda = r.stiffness * (mobility[a] + (link < 0 ? mobility[pairs[k].b] : 0.0));
             }
             slot_[k] = static_cast<std::int32_t>(forces.size());
-            forces.push_back({r.force_a, r.torque_a, r.torque_b, lambda});
+            forces.push_back({r.force_a, r.torque_a, r.torque_b, lambda, r.damping_force_a,
+                              r.damping_torque_a, r.damping_torque_b, r.friction_force_a,
+                              r.friction_torque_a, r.friction_torque_b});
           }
           ++sums.contact_count;
           sums.elastic_absorbed += r.elastic_power;
@@ -433,7 +439,7 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
         block_power_[block] = sums;
       }
         });
-    gather(model, state, power);
+    gather(model, state, power, booked);
   });
   report_pass_through(model, state);
   absorbed_elastic_work_ += power.elastic_absorbed * dt;
@@ -460,12 +466,14 @@ void DemContactStage::report_pass_through(const Model& model, const State& state
   }
 }
 
-void DemContactStage::gather(const Model& model, State& state, ContactPower& power) {
+void DemContactStage::gather(const Model& model, State& state, ContactPower& power,
+                             BookedForces* booked) {
   const auto n = static_cast<long>(model.segments.size());
   const bool adaptive = model.adaptive_time_step;
   if (adaptive) contact_lambda_.resize(model.segments.size());
   parallel_for(n, [&](long s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    Vec3 fd = Vec3::Zero(), td = Vec3::Zero(), ff = Vec3::Zero(), tf = Vec3::Zero();
     double lambda = 0.0;
     for (int e = seg_offsets_[s]; e < seg_offsets_[s + 1]; ++e) {
       const int k = seg_entries_[e] / 2;
@@ -475,14 +483,28 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
       if (seg_entries_[e] % 2 == 0) {
         f += r->force_a;
         t += r->torque_a;
+        fd += r->damping_a;
+        td += r->damping_torque_a;
+        ff += r->friction_a;
+        tf += r->friction_torque_a;
       } else {
         f -= r->force_a;  // Newton's third law: the partner's force
         t += r->torque_b;
+        fd -= r->damping_a;
+        td += r->damping_torque_b;
+        ff -= r->friction_a;
+        tf += r->friction_torque_b;
       }
     }
     state.force[s] += f;
     state.torque[s] += t;
     if (adaptive) contact_lambda_[s] = lambda;
+    if (booked != nullptr) {
+      booked->damping.force[s] += fd;
+      booked->damping.torque[s] += td;
+      booked->friction.force[s] += ff;
+      booked->friction.torque[s] += tf;
+    }
   });
   for (const ContactPower& b : block_power_) {
     power.elastic_energy += b.elastic_energy;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "contact_stage/contact_history.hpp"
+#include "model/booked_forces.hpp"
 #include "model/model.hpp"
 #include "model/stage_timer.hpp"
 #include "model/state.hpp"
@@ -34,8 +35,9 @@ class ContactStage {
   virtual ~ContactStage() = default;
   /// Adds contact forces to state.force/torque at the current positions and velocities;
   /// `dt` (s) is the step the powers are integrated over (0 at the initial evaluation).
-  virtual ContactPower compute(const Model& model, State& state, StageTimer& timer,
-                               double dt) = 0;
+  /// `booked` (optional): adds the normal damping's and the friction's shares per segment.
+  virtual ContactPower compute(const Model& model, State& state, StageTimer& timer, double dt,
+                               BookedForces* booked = nullptr) = 0;
   /// Raises the plastic history (d_max, damage) with the deformations of the last compute().
   virtual void update_history(const Model& model, State& state) = 0;
   /// Plastic work dissipated so far (J), from the laws' curves and the history

@@ -18,6 +18,9 @@ struct EnergyLedger {
   double dissipated_fracture = 0.0;  // J, bending energy released when joints lose stiffness
   double external_work = 0.0;        // J, gravity, point loads and machines on the stems
   double initial_total = 0.0;        // J, kinetic + elastic at t = 0
+  // J: the work the damping, friction and external forces of now will do on the segments in
+  // the next step's first half kick (sim/work_booking.hpp), booked when it is made.
+  double pending_damping = 0.0, pending_friction = 0.0, pending_external = 0.0;
   /// Stored and recoverable: the bonds, the normal contacts and the friction springs (the
   /// springs' energy is friction work not yet dissipated: left out, the balance would miss it).
   double elastic() const { return elastic_joints + elastic_contacts + elastic_friction; }

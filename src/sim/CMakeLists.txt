@@ -8,6 +8,7 @@ add_library(stemsim_sim STATIC
   model_builder.cpp
   simulation.cpp
   stable_time_step.cpp
+  work_booking.cpp
 )
 target_link_libraries(stemsim_sim PUBLIC stemsim_model stemsim_stems stemsim_collision
   stemsim_contact_stage stemsim_feed OpenMP::OpenMP_CXX)

@@ -1,5 +1,6 @@
 #pragma once
 // Forces that act on single segments: gravity, constant point loads, global damping.
+#include "model/booked_forces.hpp"
 #include "model/model.hpp"
 #include "model/state.hpp"
 
@@ -17,7 +18,7 @@ struct BodyForcePower {
 
 /// Adds m g, the point loads (with r x F) and the global drag -c m v, -c I omega
 /// (velocity-proportional, c = `global_damping` + State::phase_damping in 1/s) to the segment
-/// forces.
-BodyForcePower apply_body_forces(const Model& model, State& state);
+/// forces; `booked` (optional) gets the drag as damping and the loads as external forces.
+BodyForcePower apply_body_forces(const Model& model, State& state, BookedForces* booked = nullptr);
 
 }  // namespace stemsim

@@ -56,9 +56,10 @@ JointResult evaluate_joint(const JointParams& joint, double bending_factor, cons
     gap -= gap.dot(axis) * axis;
     gap_rate -= gap_rate.dot(axis) * axis;
   }
-  Vec3 force_a;
+  Vec3 force_a, damping_a;
   if (joint.k_shear == joint.k_spring && joint.c_shear == joint.c_spring) {  // one spring every way
-    force_a = joint.k_spring * gap + joint.c_spring * gap_rate;
+    damping_a = joint.c_spring * gap_rate;
+    force_a = joint.k_spring * gap + damping_a;
     r.energy = 0.5 * joint.k_spring * gap.squaredNorm();
     r.damping_power = joint.c_spring * gap_rate.squaredNorm();
   } else {
@@ -68,12 +69,16 @@ JointResult evaluate_joint(const JointParams& joint, double bending_factor, cons
     const double g_n = n.dot(gap), r_n = n.dot(gap_rate);
     const Vec3 g_s = gap - g_n * n, r_s = gap_rate - r_n * n;
     force_a = (joint.k_spring * g_n + joint.c_spring * r_n) * n + joint.k_shear * g_s + joint.c_shear * r_s;
+    damping_a = joint.c_spring * r_n * n + joint.c_shear * r_s;
     r.energy = 0.5 * (joint.k_spring * g_n * g_n + joint.k_shear * g_s.squaredNorm());
     r.damping_power = joint.c_spring * r_n * r_n + joint.c_shear * r_s.squaredNorm();
   }
   r.force_a = force_a;
   r.torque_a = arm_a.cross(force_a);
   r.torque_b = arm_b.cross(-force_a);
+  r.damping_force_a = damping_a;
+  r.damping_torque_a = arm_a.cross(damping_a);
+  r.damping_torque_b = arm_b.cross(-damping_a);
 
   if (!joint.transmits_moment) return r;
 
@@ -92,6 +97,9 @@ JointResult evaluate_joint(const JointParams& joint, double bending_factor, cons
   const Vec3 moment = mid_R * (elastic + viscous);  // N m, acts on a, minus on b
   r.torque_a += moment;
   r.torque_b -= moment;
+  const Vec3 viscous_moment = mid_R * viscous;  // N m, the dampers' share
+  r.damping_torque_a += viscous_moment;
+  r.damping_torque_b -= viscous_moment;
   r.energy += 0.5 * theta.dot(elastic);
   r.damping_power += spin_mid.dot(viscous);
   r.bending_moment = std::hypot(elastic.y(), elastic.z());
@@ -100,7 +108,8 @@ JointResult evaluate_joint(const JointParams& joint, double bending_factor, cons
   return r;
 }
 
-void apply_joint_forces(const Model& model, State& state, std::vector<JointResult>& results) {
+void apply_joint_forces(const Model& model, State& state, std::vector<JointResult>& results,
+                        BookedForces::Category* damping) {
   const auto joint_count = static_cast<long>(model.joints.size());
   results.resize(model.joints.size());
   parallel_for(joint_count, [&](long j) {
@@ -109,20 +118,28 @@ void apply_joint_forces(const Model& model, State& state, std::vector<JointResul
   });
   const auto segment_count = static_cast<long>(model.segments.size());
   parallel_for(segment_count, [&](long s) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero(), fd = Vec3::Zero(), td = Vec3::Zero();
     for (int e = model.joint_offsets[s]; e < model.joint_offsets[s + 1]; ++e) {
       const int entry = model.joint_entries[e];
       const JointResult& r = results[entry / 2];
       if (entry % 2 == 0) {
         f += r.force_a;
         t += r.torque_a;
+        fd += r.damping_force_a;
+        td += r.damping_torque_a;
       } else {
         f -= r.force_a;
         t += r.torque_b;
+        fd -= r.damping_force_a;
+        td += r.damping_torque_b;
       }
     }
     state.force[s] += f;
     state.torque[s] += t;
+    if (damping != nullptr) {
+      damping->force[s] += fd;
+      damping->torque[s] += td;
+    }
   });
 }
 

@@ -2,6 +2,7 @@
 // Bending, torsion and tensile spring-dampers of stem joints and supports (physics.md §1).
 #include <vector>
 
+#include "model/booked_forces.hpp"
 #include "model/model.hpp"
 #include "model/state.hpp"
 
@@ -14,6 +15,11 @@ struct JointResult {
   Vec3 torque_b = Vec3::Zero();  // N m about b's centre
   double energy = 0.0;           // J, stored in the springs
   double damping_power = 0.0;    // W, dissipated by the dampers (>= 0)
+  // The dampers' share of force_a, torque_a and torque_b (the energy ledger books their work,
+  // sim/work_booking.hpp).
+  Vec3 damping_force_a = Vec3::Zero();
+  Vec3 damping_torque_a = Vec3::Zero();
+  Vec3 damping_torque_b = Vec3::Zero();
   double bending_moment = 0.0;   // N m, magnitude of the elastic bending moment
   double bending_energy = 0.0;   // J, stored in the bending spring (part of energy)
   double bending_factor = 1.0;   // the stiffness factor it was evaluated with
@@ -29,7 +35,9 @@ JointResult evaluate_joint(const JointParams& joint, double bending_factor, cons
 
 /// Evaluates all joints into `results` (parallel) and adds their forces to the segments in a
 /// fixed order, so the sum is the same for any thread count.
-void apply_joint_forces(const Model& model, State& state, std::vector<JointResult>& results);
+/// `damping` (optional) gets the dampers' forces per segment.
+void apply_joint_forces(const Model& model, State& state, std::vector<JointResult>& results,
+                        BookedForces::Category* damping = nullptr);
 
 /// Marks joints whose bending moment passed their critical moment as buckled (physics.md §1).
 void update_joint_buckling(const Model& model, const std::vector<JointResult>& results,

@@ -7,6 +7,7 @@
 #include "sim/body_forces.hpp"
 #include "sim/integrator.hpp"
 #include "sim/machine_dynamics.hpp"
+#include "sim/work_booking.hpp"
 
 namespace stemsim {
 
@@ -40,6 +41,7 @@ Simulation::Simulation(std::shared_ptr<const Model> model, SimulationSnapshot sn
   compute_forces(0.0);
   state_.energy = carried;
   choose_next_step();
+  set_pending_work();  // the next half kick's work with the grown model's forces
 }
 
 void Simulation::start() {
@@ -49,6 +51,27 @@ void Simulation::start() {
   state_.energy.initial_total = state_.energy.kinetic + state_.energy.elastic();
   state_.time_step = 0.0;  // an adaptive first step from the state alone
   choose_next_step();
+  set_pending_work();
+}
+
+void Simulation::book_work(const CategoryWork& w, double factor) {
+  EnergyLedger& e = state_.energy;
+  e.dissipated_damping -= factor * w.damping;
+  e.friction_work -= factor * w.friction;
+  e.external_work += factor * w.external;
+}
+
+void Simulation::set_pending_work() {
+  const CategoryWork w = kick_work(*model_, state_, booked_, 0.5 * state_.time_step, false);
+  state_.energy.pending_damping = w.damping;
+  state_.energy.pending_friction = w.friction;
+  state_.energy.pending_external = w.external;
+}
+
+void Simulation::book_pending_work() {
+  EnergyLedger& e = state_.energy;
+  book_work({e.pending_damping, e.pending_friction, e.pending_external}, 1.0);
+  e.pending_damping = e.pending_friction = e.pending_external = 0.0;
 }
 
 void Simulation::choose_next_step() {
@@ -102,10 +125,11 @@ void Simulation::compute_forces(double dt) {
   std::fill(s.force.begin(), s.force.end(), Vec3::Zero());
   std::fill(s.torque.begin(), s.torque.end(), Vec3::Zero());
   EnergyLedger& e = s.energy;
+  booked_.reset(m.segments.size());
 
   if (contacts_) {
     // Machine, broadphase and narrowphase stages are timed inside the contact stage.
-    const ContactPower p = contacts_->compute(m, s, timer_, dt);
+    const ContactPower p = contacts_->compute(m, s, timer_, dt, &booked_);
     e.external_work += p.machine * dt;
     e.dissipated_damping += p.damping * dt;
     // Spring friction stores energy in its springs: the dissipated part is its work less that.
@@ -114,7 +138,7 @@ void Simulation::compute_forces(double dt) {
     e.elastic_contacts = p.elastic_energy;
   }
   timer_.time(Stage::Joints, [&] {
-    apply_joint_forces(m, s, joint_results_);
+    apply_joint_forces(m, s, joint_results_, &booked_.damping);
     double stored = 0.0, dissipating = 0.0;
     for (const JointResult& r : joint_results_) {
       stored += r.energy;
@@ -124,7 +148,7 @@ void Simulation::compute_forces(double dt) {
     e.dissipated_damping += dissipating * dt;
   });
   timer_.time(Stage::BodyForces, [&] {
-    const BodyForcePower p = apply_body_forces(m, s);
+    const BodyForcePower p = apply_body_forces(m, s, &booked_);
     e.external_work += p.external * dt;
     e.dissipated_damping += p.damping * dt;
   });
@@ -141,6 +165,7 @@ void Simulation::step() {
   timer_.time(Stage::Integrate, [&] {
     kick(m, state_, 0.5 * dt);
     kick_machine(m, state_, 0.5 * dt);
+    book_pending_work();
     drift(m, state_, dt);
     drift_machine(m, state_, dt);
   });
@@ -149,8 +174,12 @@ void Simulation::step() {
   ++state_.step;
   compute_forces(dt);
   timer_.time(Stage::Integrate, [&] {
+    // The stages booked their powers at the velocities of now; the segments' side of them is
+    // booked by the kicks instead (sim/work_booking.hpp).
+    book_work(segment_power(m, state_, booked_), -dt);
     kick(m, state_, 0.5 * dt);
     kick_machine(m, state_, 0.5 * dt);
+    book_work(kick_work(m, state_, booked_, 0.5 * dt, true), 1.0);
     state_.energy.kinetic = kinetic_energy(m, state_);
   });
   timer_.time(Stage::History, [&] {
@@ -164,6 +193,7 @@ void Simulation::step() {
     state_.energy.dissipated_fracture += bending_energy_released(m, joint_results_, state_);
   });
   choose_next_step();
+  set_pending_work();
   const EnergyLedger& e = state_.energy;
   if (!std::isfinite(e.kinetic)) check_finite();
   // Energy blow-up: far more kinetic energy than was ever put in (physics.md §5 balance).

@@ -6,11 +6,13 @@
 #include <vector>
 
 #include "contact_stage/contact_stage.hpp"
-#include "model/simulation_unstable.hpp"
-#include "sim/joint_forces.hpp"
+#include "model/booked_forces.hpp"
 #include "model/model.hpp"
+#include "model/simulation_unstable.hpp"
 #include "model/stage_timer.hpp"
 #include "model/state.hpp"
+#include "sim/joint_forces.hpp"
+#include "sim/work_booking.hpp"
 
 namespace stemsim {
 
@@ -81,6 +83,16 @@ class Simulation {
   StageTimer timer_;
   std::unique_ptr<ContactStage> contacts_;
   std::vector<JointResult> joint_results_;
+  // The damping, friction and external forces per segment of the last force evaluation, whose
+  // work the kicks book (sim/work_booking.hpp).
+  BookedForces booked_;
+  /// Adds `factor` times the categories' work on the segments to the ledger (dissipated =
+  /// minus the damping's and the friction's work, external = the loads').
+  void book_work(const CategoryWork& w, double factor);
+  /// The next first half kick's work with the forces of now, into the ledger's pending fields.
+  void set_pending_work();
+  /// Books the pending work (the first half kick has been made).
+  void book_pending_work();
 };
 
 }  // namespace stemsim

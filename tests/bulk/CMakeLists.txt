@@ -8,7 +8,7 @@ gtest_discover_tests(bulk_unit_tests DISCOVERY_TIMEOUT 60)
 
 if(TARGET stemsim_app AND TARGET stemsim)
   add_executable(bulk_run_tests phases_test.cpp bulk_columns_test.cpp bulk_input_test.cpp
-    thin_straw_bed_test.cpp quasi_static_loading_test.cpp)
+    thin_straw_bed_test.cpp quasi_static_loading_test.cpp bed_energy_balance_test.cpp)
   target_link_libraries(bulk_run_tests PRIVATE stemsim_app stemsim_test_support GTest::gtest_main
     GTest::gmock)
   if(STEMSIM_SANITIZE)

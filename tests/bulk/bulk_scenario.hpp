@@ -33,6 +33,7 @@ struct BulkBed {
   std::string simulation_extra;  // more `simulation:` lines
   double every = 0.001;          // s
   std::string output_extra;      // more `output:` lines
+  double gravity = 9.81;         // m/s^2, downwards (it acts on the scaled mass)
 };
 
 /// The comma-separated cells of one CSV line.
@@ -85,7 +86,7 @@ motion:
 {}{}simulation:
   time_step: {}
   mass_scaling: {}
-  gravity: [0, 0, -9.81]
+  gravity: [0, 0, {}]
   seed: 3
 {}output:
   every: {}
@@ -94,7 +95,7 @@ motion:
                      source_path("machines/bulk-box/bulk-box.urdf").string(),
                      b.profile.empty() ? fmt::format("{{type: ramp, velocity: {}}}", b.velocity) : b.profile,
                      wheat_materials_yaml(), b.count, b.length, b.diameter, b.wall, b.segments, b.fill_top, b.orientation,
-                     b.phases.empty() ? "" : "phases:\n" + b.phases, b.bulk, b.time_step, b.mass_scaling,
+                     b.phases.empty() ? "" : "phases:\n" + b.phases, b.bulk, b.time_step, b.mass_scaling, -b.gravity,
                      (b.phases.empty() ? "  duration: 0.01\n" : "") + b.simulation_extra,
                      b.every, b.output_extra);
 }

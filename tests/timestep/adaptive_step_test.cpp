@@ -5,7 +5,11 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
 #include "crossed_bed.hpp"
+#include "repo_paths.hpp"
 #include "step_fixture.hpp"
 #include "temp_dir.hpp"
 
@@ -61,6 +65,25 @@ TEST(AdaptiveStep, CrossedBedGivesTheFixedStepsPeakForceAndPlasticWork) {
               "plastic work %.5g / %.5g J\n",
               f.steps, a.steps, a.shortest, a.longest, f.peak_force, a.peak_force,
               f.plastic_work, a.plastic_work);
+}
+
+TEST(AdaptiveStep, TheShippedBulkBoxClosesItsEnergyBalance) {
+  if (kSanitized) GTEST_SKIP() << "2,400 steps of a 60-straw box: Release build only";
+  // The shipped bulk box (pour, settle, compress, hold; contacts, friction, damping at mass
+  // scaling 1e4) with adaptive steps of up to ~2e-4 s. Measured 0.0016 (auto: 1.4e-4); 0.020
+  // while the damping, friction and gravity were booked from their powers at the half-step
+  // velocity, an error that grew with the step (README "Time step").
+  TempDir dir("adaptive-bulk-box");
+  const CliResult r = run_stemsim_args({"run", source_path("machines/bulk-box/bulk-box.yaml").string(),
+                                        "--out", (dir / "out").string(), "--quiet", "--set",
+                                        "simulation.time_step=adaptive", "--set", "output.vtk=false"});
+  ASSERT_EQ(r.exit_code, 0) << r.output << r.err;
+  std::ifstream in(dir / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  const double balance = s.at("energy").at("balance_error").get<double>();
+  std::printf("[measured] bulk box, adaptive: %lld steps, balance error %.3g\n",
+              s.at("steps").get<long long>(), balance);
+  EXPECT_LT(balance, 0.005);
 }
 
 }  // namespace

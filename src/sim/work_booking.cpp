@@ -1,0 +1,57 @@
+#include "sim/work_booking.hpp"
+
+#include "core/parallel.hpp"
+
+namespace stemsim {
+
+namespace {
+
+struct WorkSums {
+  double damping = 0.0, friction = 0.0, external = 0.0;
+  WorkSums& operator+=(const WorkSums& o) {
+    damping += o.damping;
+    friction += o.friction;
+    external += o.external;
+    return *this;
+  }
+};
+
+/// Sum over segments of c.force . v(i) + c.torque . w(i) for each category (index order).
+template <class Velocity, class Spin>
+CategoryWork category_sums(const Model& model, const BookedForces& booked, Velocity&& v, Spin&& w) {
+  const auto n = static_cast<long>(model.segments.size());
+  const WorkSums s = sum_in_index_order<WorkSums>(n, [&](long i, WorkSums& sum) {
+    const Vec3 vi = v(i), wi = w(i);
+    auto rate = [&](const BookedForces::Category& c) { return c.force[i].dot(vi) + c.torque[i].dot(wi); };
+    sum.damping += rate(booked.damping);
+    sum.friction += rate(booked.friction);
+    sum.external += rate(booked.external);
+  });
+  return {s.damping, s.friction, s.external};
+}
+
+}  // namespace
+
+CategoryWork segment_power(const Model& model, const State& state, const BookedForces& booked) {
+  return category_sums(
+      model, booked, [&](long i) { return state.velocity[i]; },
+      [&](long i) { return state.angular_velocity[i]; });
+}
+
+CategoryWork kick_work(const Model& model, const State& state, const BookedForces& booked, double h,
+                       bool after_kick) {
+  // dK of the file comment per category: F_c . (v_b + F h / (2 m)) h + T_c . (w_b + I^-1 T h / 2) h,
+  // i.e. the category's force at the kick's mean velocity.
+  const double before = after_kick ? -1.0 : 0.0;  // v_b = v + before * dv
+  auto dv = [&](long i) { return Vec3(state.force[i] * (h / model.segments.mass[i])); };
+  auto dw = [&](long i) {
+    const Quat& q = state.orientation[i];
+    return Vec3(q * Vec3((q.conjugate() * (state.torque[i] * h)).cwiseQuotient(model.segments.inertia_body[i])));
+  };
+  const CategoryWork rate = category_sums(
+      model, booked, [&](long i) { return Vec3(state.velocity[i] + (before + 0.5) * dv(i)); },
+      [&](long i) { return Vec3(state.angular_velocity[i] + (before + 0.5) * dw(i)); });
+  return {rate.damping * h, rate.friction * h, rate.external * h};
+}
+
+}  // namespace stemsim

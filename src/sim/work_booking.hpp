@@ -1,0 +1,42 @@
+#pragma once
+// The works the energy ledger books from forces that are not derived from a stored energy
+// (physics.md §5): damping (contact normal damping, joint dampers, global drag), friction and
+// the external loads (gravity, point loads), booked half kick by half kick.
+//
+// Velocity Verlet changes a segment's kinetic energy only in its kicks: a kick of length h
+// with the force F (and torque T) turns v_b into v_b + F h / m, omega_b into omega_b + I^-1 T h
+// (the orientation fixed), and adds exactly
+//   dK = F . (v_b + F h / (2 m)) h + T . (omega_b + I^-1 T h / 2) h,
+// which is the sum over the force's categories of F_c . (v_b + v_a) / 2 h + T_c . (...) h. So
+// each category's work on the segments is booked per half kick with its own force: the force
+// of step n in the second half kick of step n and in the first half kick of step n + 1. The
+// contact stage and the body-force and joint stages give the powers at the velocities the
+// forces were computed with (the half-step velocity), which take the machine links' side of
+// a contact at the links' exact velocity; their segment side is replaced by the kicks' work.
+// Booked from the half-step powers alone, the balance error grew linearly with the step
+// (F_c . F dt^2 / (2 m) per step left out); per half kick it is the integrator's own.
+#include "model/booked_forces.hpp"
+#include "model/model.hpp"
+#include "model/state.hpp"
+
+namespace stemsim {
+
+/// Work (J) of each category on the segments, or its rate (W).
+struct CategoryWork {
+  double damping = 0.0;
+  double friction = 0.0;
+  double external = 0.0;
+};
+
+/// Sum over the segments of F_c . v + T_c . omega (W) at the state's velocities: the segment
+/// side of the powers the stages booked, at the velocities the forces were computed with.
+CategoryWork segment_power(const Model& model, const State& state, const BookedForces& booked);
+
+/// The work (J) of each category in a kick of length h with the state's total forces
+/// (state.force, state.torque): `after_kick` false: the kick is still to come and the state
+/// holds the velocities before it; true: the kick has been made (v_b = v - F h / m,
+/// omega_b = omega - I^-1 T h at the state's orientation).
+CategoryWork kick_work(const Model& model, const State& state, const BookedForces& booked, double h,
+                       bool after_kick);
+
+}  // namespace stemsim
