@@ -19,19 +19,25 @@ double location_plastic_work(const PlasticLaw& law, double d_max, bool damaged, 
   return w;
 }
 
+namespace {
+
+/// U(d; D) of the file comment per unit length (J/m), under the curve set of `damaged`.
+double point_energy(const PlasticLaw& law, double d, double d_max, bool damaged, bool starts_damaged) {
+  const PlasticCurveSet& curves = law.curves(damaged);
+  if (d <= d_max) return curves.stored_energy(d, d_max);
+  return curves.virgin().energy(d) - location_plastic_work(law, d_max, damaged, starts_damaged);
+}
+
+}  // namespace
+
 double point_plastic_work(const PlasticLaw& law, double d, double d0, bool damaged0, double d1,
                           bool damaged1, bool starts_damaged) {
   if (d1 == d0 && damaged1 == damaged0) return 0.0;
-  const double w0 = location_plastic_work(law, d0, damaged0, starts_damaged);
-  if (d1 < d)  // the history short of the point: U(d; D) = E_v(d) - W(D) at both
-    return location_plastic_work(law, d1, damaged1, starts_damaged) - w0;
-  const double top = std::max(d, d0);
-  const bool top_damaged = d > d0 ? damaged1 : damaged0;
-  const double loading = location_plastic_work(law, top, top_damaged, starts_damaged) - w0;
-  // The point that sets the new history (d = D1 > D0) loses nothing to the raise.
-  if (d == d1 && top_damaged == damaged1) return loading;
-  return loading + law.curves(top_damaged).stored_energy(d, top) -
-         law.curves(damaged1).stored_energy(d, d1);
+  if (d > d1 && damaged1 == damaged0)  // both on the virgin curve past D: E_v(d) cancels
+    return location_plastic_work(law, d1, damaged1, starts_damaged) -
+           location_plastic_work(law, d0, damaged0, starts_damaged);
+  return point_energy(law, d, d0, damaged0, starts_damaged) -
+         point_energy(law, d, d1, damaged1, starts_damaged);
 }
 
 void PlasticWorkLedger::add_points(const Model& model, const State& state,

@@ -11,11 +11,12 @@
 // the forces' work on it is the change of U; what the history's raise from D0 to D1 (the
 // interpolated d_max before and after the step's candidates) takes out of U at the step's
 // deformation d is dissipated:
-//   w = U(d; D0) - U(d; D1) = [W(max(d, D0)) - W(D0)] + [e(d; max(d, D0)) - e(d; D1)]
-// for D1 >= max(d, D0), and W(D1) - W(D0) for D1 < d (the interpolant short of the point: the
-// rest of the loading is booked when the history reaches it). Summed over the points' sides,
-// each standing for its share of axis. A law whose forces disagreed with its own curves would
-// leave the energy balance open.
+//   w = U(d; D0) - U(d; D1),
+// which is W(D1) - W(D0) for D1 < d (the interpolant short of the point: the rest of the
+// loading is booked when the history reaches it). U, W and e take the curve set (intact or
+// damaged) of the history they are read under. Summed over the points' sides, each standing
+// for its share of axis. A law whose forces disagreed with its own curves would leave the
+// energy balance open.
 #include <vector>
 
 #include "contact_stage/contact_evaluation.hpp"
