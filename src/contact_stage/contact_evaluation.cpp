@@ -51,8 +51,9 @@ struct PointBranch {
 /// at a contact edge and the nearest point's value at a cut end) interpolated linearly at the
 /// history nodes of its segment inside the run. For the concave profiles of crossings, curved
 /// parts and tilts the interpolant lies below the profile, so a node never records more than
-/// its location reached. Every node inside the run is a candidate (the plastic-work ledger
-/// counts the contacts at a location); the nodes just past the ends only where they raise it.
+/// its location reached. Every node inside the run is a candidate (a run's own value keeps
+/// the support candidates of other runs off the node, apply_history); the nodes just past the
+/// ends only where they raise it.
 void write_run_history(const Model& model, const State& state, const AxisQuadrature& q,
                        const AxisRun& run, const std::array<double, AxisQuadrature::kMaxPoints>& own,
                        const PairLaw& law, int partner, std::vector<HistoryCandidate>& history) {
@@ -79,9 +80,9 @@ void write_run_history(const Model& model, const State& state, const AxisQuadrat
       const double u = s1 > s0 ? (sj - s0) / (s1 - s0) : 1.0;
       d = (1.0 - u) * own[i - 1] + u * own[i];
     }
-    // Every node inside the run, raising or not: the plastic-work ledger counts the contacts
-    // that load a location (PlasticWorkLedger). A run that shares a stem end's contact with
-    // its end-contact law writes its share of the deformation (axis_quadrature.hpp).
+    // Every node inside the run, raising or not: a node an own run reaches takes no support
+    // candidate (apply_history). A run that shares a stem end's contact with its end-contact
+    // law writes its share of the deformation (axis_quadrature.hpp).
     d *= run.share;
     const int station = run.segment * k + j;
     history.push_back({station, d, law.crack_deformation, static_cast<std::int16_t>(partner), 0});

@@ -101,8 +101,7 @@ void evaluate_contact(const Model& model, const State& state, int a, const Partn
 /// go to the smaller partner index), so per-thread buffers can be applied in any order. A
 /// support candidate (the continuation of a run's profile past its end) raises only a station
 /// that no contact's own run reaches this step: where one does (a run cut at a joint, the
-/// neighbour segment's run goes on), that run's own value is the location's deformation, and
-/// the plastic-work ledger books the same value (PlasticWorkLedger).
+/// neighbour segment's run goes on), that run's own value is the location's deformation.
 void apply_history(const std::vector<HistoryCandidate>& history, State& state);
 /// The same over several candidate lists, for the stations in [first_station, last_station)
 /// only (threads taking disjoint ranges of stations give the result of one call over all).
