@@ -22,7 +22,7 @@ stems:
       - {at: end, force: [0, 0, -0.01]}
 simulation:
   duration: 0.01
-  time_step: auto
+  time_step: adaptive          # README "Time step": the fixed step's results in fewer steps
   global_damping: 5522
   seed: 1
 output:

@@ -42,7 +42,13 @@ phases:
   - {name: hold, duration: 0.02, motions: hold}
 bulk: {link: plate, area: 0.0484, height_at_zero: 0.035}
 simulation:
-  time_step: auto
+  # Adaptive steps at half the usual safety factor: the bed's plastic work converges at first
+  # order in the step (auto, 2.2e-5 s: 1.7888 J; 6.5e-5 s: 1.7967 J; adaptive at 0.15, mean
+  # 8.2e-5 s: 1.7957 J, 0.39 % above auto in 4,870 steps instead of 18,364; at 0.3, mean
+  # 1.65e-4 s: 1.8010 J, 0.68 %). The peak plate force is a dynamic spike that no step
+  # converges (README "Time step").
+  time_step: adaptive
+  safety_factor: 0.15
   mass_scaling: 1.0e4
   # 32 nodes on the 25 mm segments (0.78 mm apart): every point of a 2-3 mm crossing chord reads
   # a history close to its own (8 nodes, 3.1 mm apart, give 5.5 % less plastic work: 1.690

@@ -36,7 +36,7 @@ stems:
     placement: {type: line, start: [-0.025, 0, 0.00175], direction: [1, 0, 0]}
 simulation:
   duration: 0.96
-  time_step: auto
+  time_step: adaptive          # README "Time step": the fixed step's results in fewer steps
   mass_scaling: 100
   gravity: [0, 0, -9.81]
   seed: 1

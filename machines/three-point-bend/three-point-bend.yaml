@@ -36,7 +36,7 @@ stems:
     placement: {type: line, start: [-0.0525, 0, 0.00175], direction: [1, 0, 0]}
 simulation:
   duration: 1.5               # s: 1.5 mm of nose travel
-  time_step: auto
+  time_step: adaptive          # README "Time step": the fixed step's results in fewer steps
   mass_scaling: 1000
   global_damping: 50          # 1/s
   gravity: [0, 0, 0]

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "Output folder (default: out)");
   run_cmd->add_option("--set", run.overrides, "Override a scenario value: key.path=value")
       ->take_all();
-  run_cmd->add_option("--threads", run.threads, "Threads (default: all cores)")
+  run_cmd->add_option("--threads", run.threads, "Threads (default: automatic: 1 below 2048 segments, else all cores)")
       ->check(CLI::Range(0, kMaxThreads));
   run_cmd->add_flag("--quiet", run.quiet, "No progress and no summary lines");
   auto* resume_opt = run_cmd->add_option(

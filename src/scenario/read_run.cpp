@@ -20,9 +20,12 @@ SimulationSpec read_simulation(const YamlValue& value, double phases_total) {
   // With phases, a given duration caps the run; left out, the run lasts as long as they do.
   s.duration_given = phases_total <= 0.0 || m.has("duration");
   s.duration = s.duration_given ? m.number("duration", Range::positive()) : phases_total;
-  if (const auto dt = m.optional("time_step"); dt && dt->is_word("adaptive")) {
+  // Left out, the step is `adaptive` (README "Time step"): it gives the fixed step's results on
+  // every shipped scenario in a third to a seventh of the steps. `auto` is asked for by name.
+  const auto dt = m.optional("time_step");
+  if (!dt || dt->is_word("adaptive")) {
     s.adaptive_time_step = true;  // the first step and the fixed-step reference as auto
-  } else if (dt && !dt->is_word("auto")) {
+  } else if (!dt->is_word("auto")) {
     if (!dt->is_scalar()) dt->fail("auto, adaptive or a number > 0");
     s.auto_time_step = false;
     s.time_step = dt->number(Range::positive());

@@ -226,6 +226,8 @@ struct SimulationSpec {
   double duration = 0.0;        // s (required)
   bool auto_time_step = true;
   /// `time_step: adaptive`: every step's length follows the stiffness in use (sim/adaptive_step).
+  /// A scenario file that leaves `time_step` out gets it (read_simulation); a SimulationSpec
+  /// built in code keeps `auto` unless it sets this.
   bool adaptive_time_step = false;
   double time_step = 0.0;       // s when not auto
   double safety_factor = 0.3;   // of the stable limit, for auto and adaptive

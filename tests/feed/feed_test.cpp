@@ -18,8 +18,8 @@
 namespace stemsim::test {
 namespace {
 
-Scenario read_case(const TempDir& dir, const BalerCase& c) {
-  return read_scenario(dir.write("baler.yaml", baler_scenario(c)));
+Scenario read_case(const TempDir& dir, const BalerCase& c, const std::vector<std::string>& overrides = {}) {
+  return read_scenario(dir.write("baler.yaml", baler_scenario(c)), overrides);
 }
 
 /// Slider position of MotionProfile's crank, from the formula (physics.md §4).
@@ -75,7 +75,9 @@ TEST(FedCharge, ANewChargeOverlapsNoStemAlreadyThereAndKeepsItsStemsWhateverItAv
   TempDir dir("feed-charge");
   BalerCase c;
   c.count = 25;
-  const Scenario sc = read_case(dir, c);
+  // A fixed step (`auto`; adaptive is the default): one step for the model with every charge.
+  const Scenario sc = read_case(dir, c, {"simulation.time_step=auto"});
+  ASSERT_FALSE(sc.simulation.adaptive_time_step);
   const BuiltScenario empty = build_scenario(sc);
   const std::vector<FedCharge> first{draw_charge(sc, 0, segment_capsules(*empty.model, empty.state))};
   const BuiltScenario one = build_scenario(sc, first);

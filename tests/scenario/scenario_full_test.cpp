@@ -216,6 +216,21 @@ simulation: {duration: 0.1, time_step: auto}
   EXPECT_EQ(s.stems[0].placement.type, PlacementSpec::Type::Line);
   EXPECT_TRUE(s.output.vtk);
   EXPECT_EQ(s.simulation.history_stations, 0);  // automatic: from the stem radius (model builder)
+  EXPECT_FALSE(s.simulation.adaptive_time_step);   // asked for by name
+}
+
+TEST(MinimalScenario, ATimeStepLeftOutIsAdaptive) {
+  TempDir dir;
+  const auto file = dir.write("min.yaml", R"(name: minimal
+materials:
+  wheat: {wall_density: 1500, youngs_modulus: 5.0e9}
+stems:
+  - {material: wheat, length: 0.05, outer_diameter: 0.0035, wall_thickness: 0.0005}
+simulation: {duration: 0.1}
+)");
+  const Scenario s = read_scenario(file);
+  EXPECT_TRUE(s.simulation.adaptive_time_step);
+  EXPECT_DOUBLE_EQ(s.simulation.safety_factor, 0.3);
 }
 
 }  // namespace

@@ -32,9 +32,12 @@ TEST(AdaptiveStep, DefaultPlateCycleGivesTheFixedStepsPeakForceAndPlasticWork) {
   // three load-unload cycles, the last one on the virgin curve past the earlier d_max.
   const std::vector<std::string> faster{"motion.0.profile.velocity=-0.02", "simulation.duration=0.24",
                                         "output.vtk=false"};
-  const Scenario fixed = load_scenario("machines/plate-press/single-stem-plate.yaml", faster);
-  const Scenario adaptive = load_scenario("machines/plate-press/single-stem-plate.yaml",
-                                          with(faster, "simulation.time_step=adaptive"));
+  // The file ships with `time_step: adaptive`; the fixed-step reference asks for `auto`.
+  const Scenario fixed = load_scenario("machines/plate-press/single-stem-plate.yaml",
+                                       with(faster, "simulation.time_step=auto"));
+  const Scenario adaptive = load_scenario("machines/plate-press/single-stem-plate.yaml", faster);
+  ASSERT_TRUE(adaptive.simulation.adaptive_time_step);
+  ASSERT_FALSE(fixed.simulation.adaptive_time_step);
   const RunFigures f = run_figures(fixed), a = run_figures(adaptive);
   EXPECT_GT(f.peak_force, 25.0);  // N: the stem was pressed onto its plateau (30 N at 5 mm/s)
   expect_same_figures(f, a);
@@ -70,13 +73,15 @@ TEST(AdaptiveStep, CrossedBedGivesTheFixedStepsPeakForceAndPlasticWork) {
 TEST(AdaptiveStep, TheShippedBulkBoxClosesItsEnergyBalance) {
   if (kSanitized) GTEST_SKIP() << "2,400 steps of a 60-straw box: Release build only";
   // The shipped bulk box (pour, settle, compress, hold; contacts, friction, damping at mass
-  // scaling 1e4) with adaptive steps of up to ~2e-4 s. Measured 0.0016 (auto: 1.4e-4); 0.020
-  // while the damping, friction and gravity were booked from their powers at the half-step
-  // velocity, an error that grew with the step (README "Time step").
+  // scaling 1e4) with adaptive steps of up to ~2e-4 s (safety factor 0.3; the file ships 0.15).
+  // Measured 0.0016 (auto: 1.4e-4); 0.020 while the damping, friction and gravity were booked
+  // from their powers at the half-step velocity, an error that grew with the step (README
+  // "Time step").
   TempDir dir("adaptive-bulk-box");
   const CliResult r = run_stemsim_args({"run", source_path("machines/bulk-box/bulk-box.yaml").string(),
                                         "--out", (dir / "out").string(), "--quiet", "--set",
-                                        "simulation.time_step=adaptive", "--set", "output.vtk=false"});
+                                        "simulation.time_step=adaptive", "--set",
+                                        "simulation.safety_factor=0.3", "--set", "output.vtk=false"});
   ASSERT_EQ(r.exit_code, 0) << r.output << r.err;
   std::ifstream in(dir / "out" / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
