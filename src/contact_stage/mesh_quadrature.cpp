@@ -71,6 +71,7 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
   run.segment = segment;
   run.first = 0;
   int current = 0;  // the run the points go to
+  const HistoryGrid grid = history_grid(model, segment);
   auto add_point = [&](double s, double weight, double overlap, const Vec3& normal_local,
                        const Vec3& surface_local) {
     if (overlap <= 0.0 || q.count >= AxisQuadrature::kMaxPoints) return;
@@ -84,7 +85,7 @@ void mesh_quadrature(const Model& model, const SegmentAxis& A, int segment, cons
     p.normal = rot * normal_local;
     p.point_a = A.start + s * A.direction;
     p.point_b = link_pose * surface_local;
-    p.hist_a = history_at(model, segment, s);
+    p.hist_a = grid.at(s);
     p.hist_b = HistoryAt{};
     p.s = s;
     p.run = static_cast<std::uint8_t>(current);

@@ -249,6 +249,7 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
   // no quadrature piece straddles the boundary, so the integral stays continuous as it moves).
   for (int i = 1; i < span_count; ++i)  // insertion sort of at most three spans
     for (int j = i; j > 0 && spans[j].first < spans[j - 1].first; --j) std::swap(spans[j], spans[j - 1]);
+  const HistoryGrid grid_x = history_grid(model, x), grid_y = history_grid(model, y);
   auto emit = [&](double s, double weight) {
     if (q.count >= AxisQuadrature::kMaxPoints) return;
     const Vec3 p = X.start + s * X.direction;
@@ -292,14 +293,14 @@ void stem_pair_run(const Model& model, const std::vector<SegmentAxis>& axes, int
       pt.normal = gap * (1.0 / dist);
       pt.point_a = p;
       pt.point_b = pb;
-      pt.hist_a = history_at(model, x, s);
-      pt.hist_b = history_at(model, y, t_history);
+      pt.hist_a = grid_x.at(s);
+      pt.hist_b = grid_y.at(t_history);
     } else {
       pt.normal = gap * (-1.0 / dist);
       pt.point_a = pb;
       pt.point_b = p;
-      pt.hist_a = history_at(model, y, t_history);
-      pt.hist_b = history_at(model, x, s);
+      pt.hist_a = grid_y.at(t_history);
+      pt.hist_b = grid_x.at(s);
     }
   };
   for (int i = 0; i < span_count; ++i) for_each_gauss_point(model, x, spans[i].first, spans[i].second, emit);

@@ -86,11 +86,14 @@ class Simulation {
   // The damping, friction and external forces per segment of the last force evaluation, whose
   // work the kicks book (sim/work_booking.hpp).
   BookedForces booked_;
+  // This step's second-half sums over the segments (both half kicks its forces act in).
+  SecondHalfSums second_half_;
   /// Adds `factor` times the categories' work on the segments to the ledger (dissipated =
   /// minus the damping's and the friction's work, external = the loads').
   void book_work(const CategoryWork& w, double factor);
   /// The next first half kick's work with the forces of now, into the ledger's pending fields.
   void set_pending_work();
+  void set_pending_work(const CategoryWork& w);
   /// Books the pending work (the first half kick has been made).
   void book_pending_work();
 };

@@ -30,7 +30,47 @@ CategoryWork category_sums(const Model& model, const BookedForces& booked, Veloc
   return {s.damping, s.friction, s.external};
 }
 
+CategoryWork combine(const CategoryWork& a, double fa, const CategoryWork& b, double fb) {
+  return {fa * a.damping + fb * b.damping, fa * a.friction + fb * b.friction,
+          fa * a.external + fb * b.external};
+}
+
 }  // namespace
+
+CategoryWork SecondHalfSums::second_half_kick(double h) const {
+  return combine(at_velocity, h, along_kick, 0.5 * h);
+}
+
+CategoryWork SecondHalfSums::next_first_half_kick(double h, double h_next) const {
+  return combine(at_velocity, h_next, along_kick, h_next * (1.0 + 0.5 * h_next / h));
+}
+
+SecondHalfSums second_half_sums(const Model& model, const State& state, const BookedForces& booked,
+                                double h) {
+  struct Sums {
+    WorkSums v, dv;
+    Sums& operator+=(const Sums& o) {
+      v += o.v;
+      dv += o.dv;
+      return *this;
+    }
+  };
+  const auto n = static_cast<long>(model.segments.size());
+  const Sums s = sum_in_index_order<Sums>(n, [&](long i, Sums& sum) {
+    const Vec3 vi = state.velocity[i], wi = state.angular_velocity[i];
+    const Vec3 dv = state.force[i] * (h / model.segments.mass[i]);
+    const Quat& q = state.orientation[i];
+    const Vec3 dw = q * Vec3((q.conjugate() * (state.torque[i] * h)).cwiseQuotient(model.segments.inertia_body[i]));
+    auto add = [&](const BookedForces::Category& c, double& at_v, double& along) {
+      at_v += c.force[i].dot(vi) + c.torque[i].dot(wi);
+      along += c.force[i].dot(dv) + c.torque[i].dot(dw);
+    };
+    add(booked.damping, sum.v.damping, sum.dv.damping);
+    add(booked.friction, sum.v.friction, sum.dv.friction);
+    add(booked.external, sum.v.external, sum.dv.external);
+  });
+  return {{s.v.damping, s.v.friction, s.v.external}, {s.dv.damping, s.dv.friction, s.dv.external}};
+}
 
 CategoryWork segment_power(const Model& model, const State& state, const BookedForces& booked) {
   return category_sums(

@@ -28,26 +28,44 @@ struct HistoryAt {
 };
 /// HistoryAt for the point s (m from the segment's start) of a segment's axis. Inline: every
 /// quadrature point of a contact reads it twice.
-inline HistoryAt history_at(const Model& model, int segment, double s) {
-  const int k = model.stations_per_segment;
-  const double l = 2.0 * model.segments.half_length[segment];
-  const double u = s / l * k - 0.5;  // in node spacings from node 0 of the segment
-  const double j = std::floor(u);
-  HistoryAt h;
-  h.lo = segment * k + static_cast<int>(j);
-  h.hi = h.lo + 1;
-  h.frac = u - j;
-  const StemInfo& stem = model.stems[model.segments.stem[segment]];
-  const int first = stem.first_segment * k;
-  const int last = (stem.first_segment + stem.segment_count) * k - 1;
-  if (h.lo < first) {
-    h.lo = h.hi = first;
-    h.frac = 0.0;
-  } else if (h.hi > last) {
-    h.lo = h.hi = last;
-    h.frac = 0.0;
+/// history_at's constants for one segment, looked up once for all the points of a contact.
+struct HistoryGrid {
+  int k = 0;              // nodes per segment
+  int base = 0;           // station of the segment's node 0
+  int first = 0, last = 0;  // the stem's first and last station
+  double length = 0.0;    // m, the segment's axis length
+  /// The history point at s (m along the segment's axis from its start).
+  HistoryAt at(double s) const {
+    const double u = s / length * k - 0.5;  // in node spacings from node 0 of the segment
+    const double j = std::floor(u);
+    HistoryAt h;
+    h.lo = base + static_cast<int>(j);
+    h.hi = h.lo + 1;
+    h.frac = u - j;
+    if (h.lo < first) {
+      h.lo = h.hi = first;
+      h.frac = 0.0;
+    } else if (h.hi > last) {
+      h.lo = h.hi = last;
+      h.frac = 0.0;
+    }
+    return h;
   }
-  return h;
+};
+
+inline HistoryGrid history_grid(const Model& model, int segment) {
+  HistoryGrid g;
+  g.k = model.stations_per_segment;
+  g.length = 2.0 * model.segments.half_length[segment];
+  g.base = segment * g.k;
+  const StemInfo& stem = model.stems[model.segments.stem[segment]];
+  g.first = stem.first_segment * g.k;
+  g.last = (stem.first_segment + stem.segment_count) * g.k - 1;
+  return g;
+}
+
+inline HistoryAt history_at(const Model& model, int segment, double s) {
+  return history_grid(model, segment).at(s);
 }
 /// Most history nodes per segment (scenario simulation.history_stations).
 inline constexpr int kMaxHistoryNodes = SimulationSpec::kMaxHistoryStations;
