@@ -38,19 +38,20 @@ CategoryWork combine(const CategoryWork& a, double fa, const CategoryWork& b, do
 }  // namespace
 
 CategoryWork SecondHalfSums::second_half_kick(double h) const {
-  return combine(at_velocity, h, along_kick, 0.5 * h);
+  return combine(at_kick_start, h, along_kick, 0.5 * h);
 }
 
 CategoryWork SecondHalfSums::next_first_half_kick(double h, double h_next) const {
-  return combine(at_velocity, h_next, along_kick, h_next * (1.0 + 0.5 * h_next / h));
+  return combine(at_kick_start, h_next, along_kick, h_next * (1.0 + 0.5 * h_next / h));
 }
 
 SecondHalfSums second_half_sums(const Model& model, const State& state, const BookedForces& booked,
                                 double h) {
   struct Sums {
-    WorkSums v, dv;
+    WorkSums v, kick_start, dv;
     Sums& operator+=(const Sums& o) {
       v += o.v;
+      kick_start += o.kick_start;
       dv += o.dv;
       return *this;
     }
@@ -58,18 +59,28 @@ SecondHalfSums second_half_sums(const Model& model, const State& state, const Bo
   const auto n = static_cast<long>(model.segments.size());
   const Sums s = sum_in_index_order<Sums>(n, [&](long i, Sums& sum) {
     const Vec3 vi = state.velocity[i], wi = state.angular_velocity[i];
-    const Vec3 dv = state.force[i] * (h / model.segments.mass[i]);
     const Quat& q = state.orientation[i];
-    const Vec3 dw = q * Vec3((q.conjugate() * (state.torque[i] * h)).cwiseQuotient(model.segments.inertia_body[i]));
-    auto add = [&](const BookedForces::Category& c, double& at_v, double& along) {
-      at_v += c.force[i].dot(vi) + c.torque[i].dot(wi);
+    const Vec3& inertia = model.segments.inertia_body[i];
+    // The kick starts from the angular momentum at the drifted orientation: omega' = I(q)^-1 L,
+    // not the omega of before the drift that the forces were computed with (segment_power).
+    const Vec3 w_start = q * Vec3((q.conjugate() * state.angular_momentum[i]).cwiseQuotient(inertia));
+    const Vec3 dv = state.force[i] * (h / model.segments.mass[i]);
+    const Vec3 dw = q * Vec3((q.conjugate() * (state.torque[i] * h)).cwiseQuotient(inertia));
+    auto add = [&](const BookedForces::Category& c, double& at_v, double& start, double& along) {
+      const double f_v = c.force[i].dot(vi);
+      at_v += f_v + c.torque[i].dot(wi);
+      start += f_v + c.torque[i].dot(w_start);
       along += c.force[i].dot(dv) + c.torque[i].dot(dw);
     };
-    add(booked.damping, sum.v.damping, sum.dv.damping);
-    add(booked.friction, sum.v.friction, sum.dv.friction);
-    add(booked.external, sum.v.external, sum.dv.external);
+    add(booked.damping, sum.v.damping, sum.kick_start.damping, sum.dv.damping);
+    add(booked.friction, sum.v.friction, sum.kick_start.friction, sum.dv.friction);
+    add(booked.external, sum.v.external, sum.kick_start.external, sum.dv.external);
   });
-  return {{s.v.damping, s.v.friction, s.v.external}, {s.dv.damping, s.dv.friction, s.dv.external}};
+  SecondHalfSums r;
+  r.at_velocity = {s.v.damping, s.v.friction, s.v.external};
+  r.at_kick_start = {s.kick_start.damping, s.kick_start.friction, s.kick_start.external};
+  r.along_kick = {s.dv.damping, s.dv.friction, s.dv.external};
+  return r;
 }
 
 CategoryWork segment_power(const Model& model, const State& state, const BookedForces& booked) {

@@ -41,13 +41,14 @@ CategoryWork kick_work(const Model& model, const State& state, const BookedForce
 
 /// What one pass over the segments gives for a step's second half: with the state at the
 /// half-step velocities (v, omega) before the second half kick of length h, per category
-/// `at_velocity` = sum F_c . v + T_c . omega (W: segment_power) and `along_kick` = sum
-/// F_c . dv + T_c . d(omega) (W) with dv = F h / m, d(omega) = I^-1 T h. Both half kicks that
-/// the step's forces act in follow from them (the kick changes the velocities linearly in h):
-///   second half kick (h):      h (at_velocity + along_kick / 2)
-///   next first half kick (h'): h' (at_velocity + along_kick + (h' / h) along_kick / 2).
+/// `at_velocity` = sum F_c . v + T_c . omega (W: segment_power), `at_kick_start` = the same at
+/// omega' = I(q)^-1 L (the kick's start: the orientation has drifted since omega was set) and
+/// `along_kick` = sum F_c . dv + T_c . d(omega) (W) with dv = F h / m, d(omega) = I(q)^-1 T h.
+/// Both half kicks that the step's forces act in follow (a kick changes v and L linearly in h):
+///   second half kick (h):      h (at_kick_start + along_kick / 2)
+///   next first half kick (h'): h' (at_kick_start + along_kick + (h' / h) along_kick / 2).
 struct SecondHalfSums {
-  CategoryWork at_velocity, along_kick;
+  CategoryWork at_velocity, at_kick_start, along_kick;
   CategoryWork second_half_kick(double h) const;
   CategoryWork next_first_half_kick(double h, double h_next) const;
 };
