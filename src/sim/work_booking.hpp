@@ -15,6 +15,10 @@
 // a contact at the links' exact velocity; their segment side is replaced by the kicks' work.
 // Booked from the half-step powers alone, the balance error grew linearly with the step
 // (F_c . F dt^2 / (2 m) per step left out); per half kick it is the integrator's own.
+// (Not quite "only in its kicks" for a stem tumbling off its principal axes: the drift turns
+// its inertia relative to L, and 1/2 L . I(q)^-1 L changes at second order in the step, the
+// rotation scheme's own error: a 50 mm straw spinning at (300, 40, 0) rad/s in a drag, dt
+// 1e-5 s, leaves 0.2 % of its energy open over 5000 steps. Measured 2026-12-18, not changed.)
 #include "model/booked_forces.hpp"
 #include "model/model.hpp"
 #include "model/state.hpp"
