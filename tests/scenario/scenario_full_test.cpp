@@ -200,15 +200,19 @@ TEST_F(FullScenario, RunSettingsAndExpectations) {
   EXPECT_EQ(s.expect[1].source.line, line_of(kFullScenario, "metric: damaged_fraction"));
 }
 
-TEST(MinimalScenario, DefaultsAndAutoTimeStep) {
-  TempDir dir;
-  const auto file = dir.write("min.yaml", R"(name: minimal
+/// The smallest scenario file: one material, one stem, the given `simulation:` line.
+std::string minimal_scenario(const std::string& simulation) {
+  return R"(name: minimal
 materials:
   wheat: {wall_density: 1500, youngs_modulus: 5.0e9}
 stems:
   - {material: wheat, length: 0.05, outer_diameter: 0.0035, wall_thickness: 0.0005}
-simulation: {duration: 0.1, time_step: auto}
-)");
+)" + simulation + "\n";
+}
+
+TEST(MinimalScenario, DefaultsAndAutoTimeStep) {
+  TempDir dir;
+  const auto file = dir.write("min.yaml", minimal_scenario("simulation: {duration: 0.1, time_step: auto}"));
   const Scenario s = read_scenario(file);
   EXPECT_TRUE(s.machine_file.empty());
   EXPECT_TRUE(s.simulation.auto_time_step);
@@ -221,13 +225,7 @@ simulation: {duration: 0.1, time_step: auto}
 
 TEST(MinimalScenario, ATimeStepLeftOutIsAdaptive) {
   TempDir dir;
-  const auto file = dir.write("min.yaml", R"(name: minimal
-materials:
-  wheat: {wall_density: 1500, youngs_modulus: 5.0e9}
-stems:
-  - {material: wheat, length: 0.05, outer_diameter: 0.0035, wall_thickness: 0.0005}
-simulation: {duration: 0.1}
-)");
+  const auto file = dir.write("min.yaml", minimal_scenario("simulation: {duration: 0.1}"));
   const Scenario s = read_scenario(file);
   EXPECT_TRUE(s.simulation.adaptive_time_step);
   EXPECT_DOUBLE_EQ(s.simulation.safety_factor, 0.3);
