@@ -2,7 +2,7 @@
 # quasi-static control"): 60 wheat straws (0.1 m, 4 segments) laid flat by a planar fill and
 # poured at 0.2 m/s onto the floor, settled (energy criterion, at most 0.04 s, with extra
 # damping), pressed by the plate along stroke.csv (15 mm at 0.25 m/s down to the bed, then 10 mm
-# at 0.05 m/s) and held 0.02 s for relaxation. Mass scaling 1e4 (time step 2.2e-5 s) with gravity
+# at 0.05 m/s) and held 0.02 s for relaxation. Mass scaling 1e4 (adaptive steps of 38-104 us) with gravity
 # 0.0981 m/s^2: the stems weigh 100 times their true weight (gravity acts on the scaled mass),
 # the bed's weight is 0.86 kPa on the floor. A demonstration of the pipeline within a CI
 # budget, not a quasi-static test: at this mass scaling the settle does not reach its criterion

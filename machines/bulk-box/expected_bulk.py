@@ -16,5 +16,6 @@ mass = count * wall_density * math.pi * (R * R - Ri * Ri) * length
 print(f"mass of the bed            {mass:.9g} kg")
 print(f"density before pressing    {mass / (area * h0):.9g} kg/m^3 (plate at position 0)")
 print(f"final density              {mass / (area * (h0 - travel)):.9g} kg/m^3 (travel {travel} m)")
-# The compression ends at the first whole step past 0.26 s - dt/2 (dt = 2.169e-5 s): the travel
-# is within 0.05 m/s x dt/2 = 5.4e-7 m of 0.025 m, 5.4e-5 of the final height 0.010 m.
+# The compression ends at the first whole step past 0.26 s - dt/2 (adaptive steps of at most
+# 1.04e-4 s in the shipped file): the travel is within 0.05 m/s x dt/2 = 2.6e-6 m of 0.025 m,
+# 2.6e-4 of the final height 0.010 m (with `auto`, dt = 2.169e-5 s: 5.4e-7 m, 5.4e-5).
