@@ -36,12 +36,11 @@ stems:
     placement: {type: line, start: [-0.025, 0, 0.00175], direction: [1, 0, 0]}
 simulation:
   duration: 0.96
-  # `auto` by name (adaptive is the default): with this point law the energy balance depends
-  # on the step, and not smoothly (fixed steps of 2.0 / 3.5 / 4.94 (auto) / 5.0 / 6.9 us:
-  # 1.8e-3 / 5.7e-3 / 3.8e-3 / 1.1e-2 / 2.0e-2; adaptive, 6.87 us: 1.9e-2; peak force 810.0 to
-  # 808.6 N). Not traced; a likely cause is that a point law acts at one point of a flat
-  # segment, its deepest, which can jump from end to end. The line-integrated laws do not show it.
-  time_step: auto
+  # Adaptive (README "Time step"): peak 808.6 N against auto's 810.0 N, energy balance 6.1e-5
+  # (auto 3.4e-5). Until the machine's work was booked from the links' own displacement
+  # (2026-12-18) this point law's balance depended on where the stroke reversals fell within a
+  # step (fixed 2.0 / 5.0 / 6.9 us: 1.8e-3 / 1.1e-2 / 2.0e-2; now 1.7e-5 / 4.3e-5 / 5.9e-5).
+  time_step: adaptive
   mass_scaling: 100
   gravity: [0, 0, -9.81]
   seed: 1

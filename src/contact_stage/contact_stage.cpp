@@ -68,6 +68,13 @@ class DemContactStage final : public ContactStage {
   std::vector<Vec3> link_velocity_, link_spin_;
   std::vector<int> link_sensor_;  // per link: index into link_loads_, or -1
   std::vector<LinkLoad> link_loads_;
+  // Per link: the stems' load of this compute and of the last one, with its poses then
+  // (ContactPower::machine_work). A restored or grown stage starts afresh: its first compute
+  // is at dt = 0 at the pose of the checkpoint, whose load it recomputes bit-identically.
+  std::vector<LinkLoad> link_totals_, previous_link_totals_;
+  std::vector<Eigen::Isometry3d> previous_link_poses_;
+  bool have_previous_links_ = false;
+  double machine_work(double dt);
 
   // Contacts are numbered k: the stem pairs first (broadphase_->segment_pairs(), k < stem
   // count), then link_contacts_[k - stem count].
@@ -306,6 +313,7 @@ void DemContactStage::restore(const Model& model, State& state, const ContactHis
   initial_elastic_energy_ = h.initial_elastic_energy;
   plastic_work_.restore_total(h.plastic_work);
   computed_ = h.built;
+  have_previous_links_ = false;  // the first compute, at dt = 0, records the loads of now
   update_machine(state);  // link poses and velocities of now (a pure function of the time)
 }
 
@@ -432,15 +440,13 @@ ContactPower DemContactStage::compute(const Model& model, State& state, StageTim
           sums.damping += r.damping_power;
           sums.friction += r.friction_power;
           sums.tangential_energy += r.tangential_energy;
-          // The machine's work rate on the stem: the force on the stem at the link's velocity.
-          if (link >= 0)
-            sums.machine += -r.force_b.dot(link_velocity_[link]) - r.torque_b.dot(link_spin_[link]);
         }
         block_power_[block] = sums;
       }
         });
     gather(model, state, power, booked);
   });
+  if (machine_) power.machine_work = machine_work(dt);
   report_pass_through(model, state);
   absorbed_elastic_work_ += power.elastic_absorbed * dt;
   stored_elastic_energy_ = power.elastic_energy;
@@ -513,16 +519,39 @@ void DemContactStage::gather(const Model& model, State& state, ContactPower& pow
     power.damping += b.damping;
     power.friction += b.friction;
     power.tangential_energy += b.tangential_energy;
-    power.machine += b.machine;
   }
-  for (LinkLoad& l : link_loads_) l = LinkLoad{};
+  // The stems' load on every link (the moving ones' are their load cells), in contact order.
+  link_totals_.assign(link_poses_.size(), LinkLoad{});
   for (std::size_t k = stem_contact_count_; k < contact_count(); ++k) {
-    const int sensor = link_sensor_[link_contacts_[k - stem_contact_count_].link];
     const ContactForces* r = forces_of(k);
-    if (!r || sensor < 0) continue;
-    link_loads_[sensor].force -= r->force_a;
-    link_loads_[sensor].torque += r->torque_b;
+    if (!r) continue;
+    LinkLoad& total = link_totals_[static_cast<std::size_t>(link_contacts_[k - stem_contact_count_].link)];
+    total.force -= r->force_a;
+    total.torque += r->torque_b;
   }
+  for (std::size_t l = 0; l < link_totals_.size(); ++l)
+    if (link_sensor_[l] >= 0) link_loads_[static_cast<std::size_t>(link_sensor_[l])] = link_totals_[l];
+}
+
+double DemContactStage::machine_work(double dt) {
+  double work = 0.0;  // J
+  if (have_previous_links_ && dt > 0.0) {
+    for (std::size_t l = 0; l < link_totals_.size(); ++l) {
+      const Eigen::Isometry3d& now = link_poses_[l];
+      const Eigen::Isometry3d& before = previous_link_poses_[l];
+      const Vec3 shift = now.translation() - before.translation();  // m
+      const Eigen::AngleAxisd turn(Mat3(now.linear() * before.linear().transpose()));
+      const Vec3 theta = turn.angle() * turn.axis();  // rad, world
+      if (shift.isZero(0.0) && theta.isZero(0.0)) continue;
+      const LinkLoad& a = previous_link_totals_[l];
+      const LinkLoad& b = link_totals_[l];
+      work -= 0.5 * (a.force + b.force).dot(shift) + 0.5 * (a.torque + b.torque).dot(theta);
+    }
+  }
+  previous_link_totals_ = link_totals_;
+  previous_link_poses_ = link_poses_;
+  have_previous_links_ = true;
+  return work;
 }
 
 void DemContactStage::update_history(const Model& model, State& state) {

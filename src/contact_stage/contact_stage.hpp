@@ -21,7 +21,13 @@ struct LinkLoad {
 
 /// Powers and energies of the contact forces this step.
 struct ContactPower {
-  double machine = 0.0;   // W, work rate of the machine links on the stems
+  // J, the machine links' work on the stems over the step just made (0 at dt = 0): minus the
+  // stems' load on each link, trapezoid over the step, times the link's own displacement and
+  // turn, -(F_n + F_n+1)/2 . (o_n+1 - o_n) - (T_n + T_n+1)/2 . theta (T about the link origin
+  // o, theta the rotation vector of R_n+1 R_n^T). The displacement is the motion's own, so a
+  // step across a stroke reversal or a hold books what the link did (the power at the step's
+  // end velocity, as before 2026-12-18, booked a link's whole step at that velocity).
+  double machine_work = 0.0;
   double elastic_absorbed = 0.0;  // W, work rate absorbed by the elastic normal forces
   double damping = 0.0;   // W, dissipated by contact damping (>= 0)
   double friction = 0.0;  // W, work rate of friction on the relative motion

@@ -133,7 +133,7 @@ void Simulation::compute_forces(double dt) {
   if (contacts_) {
     // Machine, broadphase and narrowphase stages are timed inside the contact stage.
     const ContactPower p = contacts_->compute(m, s, timer_, dt, &booked_);
-    e.external_work += p.machine * dt;
+    e.external_work += p.machine_work;
     e.dissipated_damping += p.damping * dt;
     // Spring friction stores energy in its springs: the dissipated part is its work less that.
     e.friction_work += p.friction * dt;

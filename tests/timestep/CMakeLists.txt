@@ -1,6 +1,7 @@
 # The adaptive time step (issue 13 item 2; src/sim/adaptive_step): the same peak force and
 # plastic work as the fixed step, and never above the stable limit of the state it steps.
-add_executable(timestep_tests adaptive_step_test.cpp stable_limit_test.cpp mode_limit_test.cpp)
+add_executable(timestep_tests adaptive_step_test.cpp stable_limit_test.cpp mode_limit_test.cpp
+  machine_work_test.cpp)
 target_include_directories(timestep_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../plastic
   ${CMAKE_CURRENT_SOURCE_DIR}/../checkpoint)
 target_link_libraries(timestep_tests PRIVATE stemsim_sim stemsim_scenario stemsim_test_support
