@@ -14,13 +14,14 @@ namespace stemsim {
 namespace {
 
 constexpr std::string_view kMagic = "STEMSIM-CHECKPOINT\n";
-constexpr std::uint32_t kFormatVersion = 7;  // 2: motion clock, phase damping, extra columns;
+constexpr std::uint32_t kFormatVersion = 8;  // 2: motion clock, phase damping, extra columns;
                                              // 3: load-driven joint forces; 4: the step
                                              // length and its extremes (adaptive steps);
                                              // 5: the VTK links frames one entry per link
                                              // (and the joints' across-axis spring);
                                              // 6: the friction springs' stored energy;
-                                             // 7: the works pending for the next half kick
+                                             // 7: the works pending for the next half kick;
+                                             // 8: the links' loads and poses of the last compute
 
 nlohmann::json header_json(const CheckpointHeader& h) {
   return {{"stemsim_version", h.version},   {"scenario", h.scenario_name},
@@ -131,6 +132,9 @@ void put_contacts(BinaryWriter& w, const ContactHistory& c) {
   w.put(c.stored_elastic_energy);
   w.put(c.initial_elastic_energy);
   w.put(c.plastic_work);
+  w.put(c.link_forces);
+  w.put(c.link_torques);
+  w.put(c.link_poses);
 }
 
 void get_contacts(BinaryReader& r, ContactHistory& c) {
@@ -145,6 +149,9 @@ void get_contacts(BinaryReader& r, ContactHistory& c) {
   r.get(c.stored_elastic_energy);
   r.get(c.initial_elastic_energy);
   r.get(c.plastic_work);
+  r.get(c.link_forces);
+  r.get(c.link_torques);
+  r.get(c.link_poses);
 }
 
 void put_frames(BinaryWriter& w, const std::vector<std::pair<double, std::string>>& frames) {

@@ -27,6 +27,11 @@ struct ContactHistory {
   double stored_elastic_energy = 0.0;   // J, at the last compute
   double initial_elastic_energy = 0.0;  // J, at the first compute
   double plastic_work = 0.0;            // J, PlasticWorkLedger total so far
+  // The stems' load on each machine link at the last compute (force N, torque N m about the
+  // link origin) and the links' poses then: the machine's work over the next step is booked
+  // from them (ContactPower::machine_work). Empty before the first compute.
+  std::vector<Vec3> link_forces, link_torques;
+  std::vector<Eigen::Isometry3d> link_poses;
 
   /// Whether a key names a contact between two stem segments (not a machine link).
   static bool is_stem_pair(std::uint64_t key) { return (key & 0x80000000u) == 0; }

@@ -286,6 +286,13 @@ ContactHistory DemContactStage::history() const {
   h.stored_elastic_energy = stored_elastic_energy_;
   h.initial_elastic_energy = initial_elastic_energy_;
   h.plastic_work = plastic_work_.total();
+  if (have_previous_links_) {
+    for (const LinkLoad& l : previous_link_totals_) {
+      h.link_forces.push_back(l.force);
+      h.link_torques.push_back(l.torque);
+    }
+    h.link_poses = previous_link_poses_;
+  }
   return h;
 }
 
@@ -313,7 +320,16 @@ void DemContactStage::restore(const Model& model, State& state, const ContactHis
   initial_elastic_energy_ = h.initial_elastic_energy;
   plastic_work_.restore_total(h.plastic_work);
   computed_ = h.built;
-  have_previous_links_ = false;  // the first compute, at dt = 0, records the loads of now
+  // The loads and poses of the last compute before the checkpoint, for the next step's machine
+  // work (a resumed run computes no forces before its first step).
+  const std::size_t links = machine_ ? machine_->description.links.size() : 0;
+  have_previous_links_ = links > 0 && h.link_forces.size() == links && h.link_torques.size() == links &&
+                         h.link_poses.size() == links;
+  if (have_previous_links_) {
+    previous_link_totals_.assign(links, LinkLoad{});
+    for (std::size_t l = 0; l < links; ++l) previous_link_totals_[l] = {h.link_forces[l], h.link_torques[l]};
+    previous_link_poses_ = h.link_poses;
+  }
   update_machine(state);  // link poses and velocities of now (a pure function of the time)
 }
 
