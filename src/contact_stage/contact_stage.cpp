@@ -69,8 +69,8 @@ class DemContactStage final : public ContactStage {
   std::vector<int> link_sensor_;  // per link: index into link_loads_, or -1
   std::vector<LinkLoad> link_loads_;
   // Per link: the stems' load of this compute and of the last one, with its poses then
-  // (ContactPower::machine_work). A restored or grown stage starts afresh: its first compute
-  // is at dt = 0 at the pose of the checkpoint, whose load it recomputes bit-identically.
+  // (ContactPower::machine_work). A restored stage takes the last ones from the checkpoint
+  // (ContactHistory); a grown one records them at its first compute, at dt = 0.
   std::vector<LinkLoad> link_totals_, previous_link_totals_;
   std::vector<Eigen::Isometry3d> previous_link_poses_;
   bool have_previous_links_ = false;

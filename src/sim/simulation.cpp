@@ -176,15 +176,16 @@ void Simulation::step() {
   if (state_.motions_running) state_.motion_time += dt;
   ++state_.step;
   compute_forces(dt);
+  SecondHalfSums second_half;  // both half kicks this step's forces act in
   timer_.time(Stage::Integrate, [&] {
     // The stages booked their powers at the velocities of now; the segments' side of them is
     // booked by the kicks instead (sim/work_booking.hpp): this half kick now, the next step's
     // first half kick once its length is chosen (below), both from one pass.
-    second_half_ = second_half_sums(m, state_, booked_, 0.5 * dt);
-    book_work(second_half_.at_velocity, -dt);
+    second_half = second_half_sums(m, state_, booked_, 0.5 * dt);
+    book_work(second_half.at_velocity, -dt);
     kick(m, state_, 0.5 * dt);
     kick_machine(m, state_, 0.5 * dt);
-    book_work(second_half_.second_half_kick(0.5 * dt), 1.0);
+    book_work(second_half.second_half_kick(0.5 * dt), 1.0);
     state_.energy.kinetic = kinetic_energy(m, state_);
   });
   timer_.time(Stage::History, [&] {
@@ -198,7 +199,7 @@ void Simulation::step() {
     state_.energy.dissipated_fracture += bending_energy_released(m, joint_results_, state_);
   });
   choose_next_step();
-  set_pending_work(second_half_.next_first_half_kick(0.5 * dt, 0.5 * state_.time_step));
+  set_pending_work(second_half.next_first_half_kick(0.5 * dt, 0.5 * state_.time_step));
   const EnergyLedger& e = state_.energy;
   if (!std::isfinite(e.kinetic)) check_finite();
   // Energy blow-up: far more kinetic energy than was ever put in (physics.md §5 balance).

@@ -86,8 +86,6 @@ class Simulation {
   // The damping, friction and external forces per segment of the last force evaluation, whose
   // work the kicks book (sim/work_booking.hpp).
   BookedForces booked_;
-  // This step's second-half sums over the segments (both half kicks its forces act in).
-  SecondHalfSums second_half_;
   /// Adds `factor` times the categories' work on the segments to the ledger (dissipated =
   /// minus the damping's and the friction's work, external = the loads').
   void book_work(const CategoryWork& w, double factor);

@@ -62,7 +62,7 @@ SecondHalfSums second_half_sums(const Model& model, const State& state, const Bo
     const Quat& q = state.orientation[i];
     const Vec3& inertia = model.segments.inertia_body[i];
     // The kick starts from the angular momentum at the drifted orientation: omega' = I(q)^-1 L,
-    // not the omega of before the drift that the forces were computed with (segment_power).
+    // not the omega of before the drift that the forces were computed with (at_velocity).
     const Vec3 w_start = q * Vec3((q.conjugate() * state.angular_momentum[i]).cwiseQuotient(inertia));
     const Vec3 dv = state.force[i] * (h / model.segments.mass[i]);
     const Vec3 dw = q * Vec3((q.conjugate() * (state.torque[i] * h)).cwiseQuotient(inertia));
@@ -81,12 +81,6 @@ SecondHalfSums second_half_sums(const Model& model, const State& state, const Bo
   r.at_kick_start = {s.kick_start.damping, s.kick_start.friction, s.kick_start.external};
   r.along_kick = {s.dv.damping, s.dv.friction, s.dv.external};
   return r;
-}
-
-CategoryWork segment_power(const Model& model, const State& state, const BookedForces& booked) {
-  return category_sums(
-      model, booked, [&](long i) { return state.velocity[i]; },
-      [&](long i) { return state.angular_velocity[i]; });
 }
 
 CategoryWork kick_work(const Model& model, const State& state, const BookedForces& booked, double h,

@@ -32,10 +32,6 @@ struct CategoryWork {
   double external = 0.0;
 };
 
-/// Sum over the segments of F_c . v + T_c . omega (W) at the state's velocities: the segment
-/// side of the powers the stages booked, at the velocities the forces were computed with.
-CategoryWork segment_power(const Model& model, const State& state, const BookedForces& booked);
-
 /// The work (J) of each category in a kick of length h with the state's total forces
 /// (state.force, state.torque): `after_kick` false: the kick is still to come and the state
 /// holds the velocities before it; true: the kick has been made (v_b = v - F h / m,
@@ -45,7 +41,7 @@ CategoryWork kick_work(const Model& model, const State& state, const BookedForce
 
 /// What one pass over the segments gives for a step's second half: with the state at the
 /// half-step velocities (v, omega) before the second half kick of length h, per category
-/// `at_velocity` = sum F_c . v + T_c . omega (W: segment_power), `at_kick_start` = the same at
+/// `at_velocity` = sum F_c . v + T_c . omega (W: the segment side of the stages' powers), `at_kick_start` = the same at
 /// omega' = I(q)^-1 L (the kick's start: the orientation has drifted since omega was set) and
 /// `along_kick` = sum F_c . dv + T_c . d(omega) (W) with dv = F h / m, d(omega) = I(q)^-1 T h.
 /// Both half kicks that the step's forces act in follow (a kick changes v and L linearly in h):

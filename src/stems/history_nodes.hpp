@@ -26,8 +26,6 @@ struct HistoryAt {
   /// The nearer node's damage flag.
   bool damaged(const State& s) const { return s.damaged[frac < 0.5 ? lo : hi] != 0; }
 };
-/// HistoryAt for the point s (m from the segment's start) of a segment's axis. Inline: every
-/// quadrature point of a contact reads it twice.
 /// history_at's constants for one segment, looked up once for all the points of a contact.
 struct HistoryGrid {
   int k = 0;              // nodes per segment
@@ -64,6 +62,7 @@ inline HistoryGrid history_grid(const Model& model, int segment) {
   return g;
 }
 
+/// HistoryAt for the point s (m from the segment's start) of a segment's axis.
 inline HistoryAt history_at(const Model& model, int segment, double s) {
   return history_grid(model, segment).at(s);
 }
